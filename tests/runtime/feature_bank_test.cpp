@@ -22,41 +22,13 @@
 #include <vector>
 
 #include "runtime/feature_bank_reference.h"
+#include "counting_allocator.h"
 #include "test_data.h"
 
 using namespace labanseg;
 using labanseg::test::FeatureBankReference;
 
-// Counting global allocator: evaluate() must not allocate. (One replacement per test binary:
-// if another runtime test needs one, move this into a shared test source.)
-namespace {
-std::atomic<long> g_allocations{0};
-}
-// GCC pairs the library's inlined `new` with these `free` calls and warns of a mismatch that
-// is not one (new and delete are both replaced, over malloc/free).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+// evaluate() must not allocate: counted by the binary's allocator (counting_allocator.h).
 
 namespace {
 
@@ -421,13 +393,13 @@ TEST_CASE("evaluate and evaluate_selected do not allocate") {
   std::vector<float> out(kCount);
   const std::vector<int> picked = {1, 500, 531, 4000, 4455};
   std::vector<float> few(picked.size());
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (int first = -5; first < 150; first += 7) {
     REQUIRE(bank.evaluate(first, first + 40, Span<float>(out)) == Status::kOk);
     REQUIRE(bank.evaluate_selected(first, first + 25, Span<const int>(picked), Span<float>(few)) ==
             Status::kOk);
   }
-  CHECK(g_allocations.load() == before);
+  CHECK(test::allocation_count() == before);
 }
 
 TEST_CASE("feature bank benchmark: every 20-100 frame range of a 25 s track" * doctest::skip()) {
