@@ -34,59 +34,105 @@ void start_end_scores(const SegmentBand& band, Span<float> start_score, Span<flo
   }
 }
 
-void gaussian_smooth(Span<const float> in, float sigma_frames, Span<float> out) {
-  const std::size_t n = std::min(in.size(), out.size());
-  if (!(sigma_frames > 0.f)) {
-    std::copy(in.begin(), in.begin() + n, out.begin());
+int gaussian_radius(float sigma_frames) {
+  return sigma_frames > 0.f ? static_cast<int>(std::ceil(3.f * sigma_frames)) : 0;
+}
+
+void gaussian_kernel(float sigma_frames, Span<float> kernel) {
+  const int radius = gaussian_radius(sigma_frames);
+  if (kernel.size() != static_cast<std::size_t>(2 * radius + 1)) return;
+  if (radius == 0) {
+    kernel[0] = 1.f;
     return;
   }
-  const int radius = static_cast<int>(std::ceil(3.f * sigma_frames));
-  std::vector<float> kernel(static_cast<std::size_t>(2 * radius + 1));
   for (int k = -radius; k <= radius; ++k) {
     kernel[static_cast<std::size_t>(k + radius)] =
         std::exp(-0.5f * static_cast<float>(k * k) / (sigma_frames * sigma_frames));
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::isnan(in[i])) {
-      out[i] = in[i];
-      continue;
-    }
-    double sum = 0.0, weight = 0.0;
-    for (int k = -radius; k <= radius; ++k) {
-      const long long j = static_cast<long long>(i) + k;
-      if (j < 0 || j >= static_cast<long long>(n) || std::isnan(in[static_cast<std::size_t>(j)])) continue;
-      const float w = kernel[static_cast<std::size_t>(k + radius)];
-      sum += static_cast<double>(w) * in[static_cast<std::size_t>(j)];
-      weight += w;
-    }
-    out[i] = static_cast<float>(sum / weight);
+}
+
+float gaussian_smooth_at(Span<const float> in, std::size_t i, Span<const float> kernel) {
+  if (i >= in.size() || std::isnan(in[i])) return i < in.size() ? in[i] : std::nanf("");
+  const int radius = static_cast<int>(kernel.size() / 2);
+  const std::size_t n = in.size();
+  double sum = 0.0, weight = 0.0;
+  for (int k = -radius; k <= radius; ++k) {
+    const long long j = static_cast<long long>(i) + k;
+    if (j < 0 || j >= static_cast<long long>(n) || std::isnan(in[static_cast<std::size_t>(j)])) continue;
+    const float w = kernel[static_cast<std::size_t>(k + radius)];
+    sum += static_cast<double>(w) * in[static_cast<std::size_t>(j)];
+    weight += w;
   }
+  return static_cast<float>(sum / weight);
+}
+
+void gaussian_smooth(Span<const float> in, float sigma_frames, Span<float> out) {
+  const std::size_t n = std::min(in.size(), out.size());
+  std::vector<float> kernel(static_cast<std::size_t>(2 * gaussian_radius(sigma_frames) + 1));
+  gaussian_kernel(sigma_frames, Span<float>(kernel));
+  const Span<const float> input = in.subspan(0, n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = gaussian_smooth_at(input, i, Span<const float>(kernel));
+}
+
+int MinimaTracker::push(int index, float value) {
+  // 1. The waiting candidate meets its right neighbour (a plateau keeps it waiting).
+  if (has_candidate_ && value != candidate_value_) {
+    has_candidate_ = false;
+    if (value > candidate_value_) {
+      // A minimum: the previous one is decided (it would have been confirmed already had the
+      // score risen enough before this one), and this one starts waiting for its rise.
+      has_pending_ = true;
+      pending_confirmed_ = false;
+      pending_index_ = candidate_index_;
+      pending_value_ = pending_peak_ = candidate_value_;
+    }
+  }
+  // 2. Lower than the left neighbour (or the first sample): a new candidate.
+  if (samples_ == 0 || value < previous_) {
+    has_candidate_ = true;
+    candidate_index_ = index;
+    candidate_value_ = value;
+  }
+  previous_ = value;
+  ++samples_;
+  // 3. The rise after the pending minimum.
+  if (has_pending_ && !pending_confirmed_) {
+    pending_peak_ = std::max(pending_peak_, value);
+    if (pending_peak_ - pending_value_ > rise_threshold_) {
+      pending_confirmed_ = true;
+      return pending_index_;
+    }
+  }
+  return -1;
+}
+
+int MinimaTracker::finish() {
+  // A candidate still waiting has no right neighbour: a minimum (when the score has more than
+  // one sample) with nothing after it, kept only for a negative threshold.
+  if (has_candidate_ && samples_ > 1) {
+    has_candidate_ = false;
+    has_pending_ = true;
+    pending_confirmed_ = false;
+    pending_index_ = candidate_index_;
+    pending_value_ = pending_peak_ = candidate_value_;
+    if (pending_peak_ - pending_value_ > rise_threshold_) {
+      pending_confirmed_ = true;
+      return pending_index_;
+    }
+  }
+  return -1;
 }
 
 std::vector<int> significant_minima(Span<const float> score, float rise_threshold) {
-  // Indices of the finite samples, in order: the sequence minima are searched in.
-  std::vector<int> finite;
-  for (std::size_t i = 0; i < score.size(); ++i) {
-    if (std::isfinite(score[i])) finite.push_back(static_cast<int>(i));
-  }
-  const auto value = [&](std::size_t k) { return score[static_cast<std::size_t>(finite[k])]; };
-  std::vector<std::size_t> minima;  // positions in `finite`
-  for (std::size_t k = 0; k < finite.size(); ++k) {
-    // A plateau counts once, at its first sample.
-    const bool lower_than_left = k == 0 || value(k) < value(k - 1);
-    std::size_t right = k + 1;
-    while (right < finite.size() && value(right) == value(k)) ++right;
-    const bool lower_than_right = right == finite.size() || value(k) < value(right);
-    if (lower_than_left && lower_than_right && finite.size() > 1) minima.push_back(k);
-  }
+  MinimaTracker tracker(rise_threshold);
   std::vector<int> kept;
-  for (std::size_t m = 0; m < minima.size(); ++m) {
-    const std::size_t from = minima[m];
-    const std::size_t to = m + 1 < minima.size() ? minima[m + 1] : finite.size() - 1;
-    float peak = value(from);
-    for (std::size_t k = from; k <= to; ++k) peak = std::max(peak, value(k));
-    if (peak - value(from) > rise_threshold) kept.push_back(finite[from]);
+  for (std::size_t i = 0; i < score.size(); ++i) {
+    if (!std::isfinite(score[i])) continue;
+    const int m = tracker.push(static_cast<int>(i), score[i]);
+    if (m >= 0) kept.push_back(m);
   }
+  const int last = tracker.finish();
+  if (last >= 0) kept.push_back(last);
   return kept;
 }
 

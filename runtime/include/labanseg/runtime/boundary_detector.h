@@ -32,9 +32,58 @@ void start_end_scores(const SegmentBand& band, Span<float> start_score, Span<flo
 // sigma <= 0 copies. Kernel radius 3 sigma.
 void gaussian_smooth(Span<const float> in, float sigma_frames, Span<float> out);
 
+// The pieces of gaussian_smooth, for callers that smooth one sample at a time without
+// allocating (the stream segmenter): the kernel radius ceil(3 sigma) in frames (0 for
+// sigma <= 0), the 2 radius + 1 unnormalised weights exp(-k^2 / 2 sigma^2) for k = -radius ..
+// radius (the single weight 1 for sigma <= 0), and sample i of the smoothed signal: the
+// weighted mean of the non-NaN samples of `in` within the radius (samples outside `in` are
+// absent), NaN when in[i] is NaN.
+int gaussian_radius(float sigma_frames);
+void gaussian_kernel(float sigma_frames, Span<float> kernel);
+float gaussian_smooth_at(Span<const float> in, std::size_t i, Span<const float> kernel);
+
 // Local minima of `score` (NaN samples are skipped, so sparse scores from a pruned search
 // work), keeping only those after which the score rises by more than `rise_threshold`.
 std::vector<int> significant_minima(Span<const float> score, float rise_threshold);
+
+// significant_minima() one sample at a time: the offline decoder feeds a whole score to it, the
+// stream segmenter feeds samples as they become final. Fed the finite samples of a score in
+// order, then finish(), it confirms exactly the minima significant_minima() returns, each as
+// soon as the samples seen prove it: a minimum is confirmed by the first later sample that
+// rises more than the threshold above it before the next minimum. No allocation.
+class MinimaTracker {
+ public:
+  explicit MinimaTracker(float rise_threshold = 0.f) : rise_threshold_(rise_threshold) {}
+  void reset() { *this = MinimaTracker(rise_threshold_); }
+
+  // Feeds the next finite sample (`index` increasing, e.g. a 30 Hz frame). Returns the index of
+  // the minimum this sample confirms, or -1 (a sample confirms at most one).
+  int push(int index, float value);
+  // The score ended after the last sample pushed: returns a minimum this confirms, or -1 (only
+  // a negative threshold keeps a minimum at the very end).
+  int finish();
+  // Samples pushed since construction or reset().
+  long long samples() const { return samples_; }
+  // What is still undecided (the stream's low-latency mode reads it): the sample lower than its
+  // left neighbour that waits for the next different sample, and the minimum that waits for
+  // its rise; -1 when none.
+  int waiting_index() const { return has_candidate_ ? candidate_index_ : -1; }
+  int pending_index() const { return has_pending_ && !pending_confirmed_ ? pending_index_ : -1; }
+
+ private:
+  float rise_threshold_;
+  long long samples_ = 0;
+  float previous_ = 0.f;
+  // A sample lower than its left neighbour, waiting for the next different value.
+  bool has_candidate_ = false;
+  int candidate_index_ = 0;
+  float candidate_value_ = 0.f;
+  // The latest minimum, waiting for a rise (peak = highest sample since it).
+  bool has_pending_ = false;
+  bool pending_confirmed_ = false;
+  int pending_index_ = 0;
+  float pending_value_ = 0.f, pending_peak_ = 0.f;
+};
 
 // Pairs each start with the closest later end such that the segment lies in the band's length
 // range; a start with no such end is dropped.

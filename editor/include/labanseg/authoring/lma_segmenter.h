@@ -1,0 +1,56 @@
+// The paper's LMA segmentation of one limb (paper 4.2; DESIGN.md method steps 8-10): the shift
+// ensemble's deviation over candidate segments, the start/end scores, their minima and the
+// segments. Everything the heatmap picture and the editor show comes from here.
+#pragma once
+
+#include <vector>
+
+#include "labanseg/authoring/segmentation.h"
+#include "labanseg/runtime/boundary_detector.h"
+#include "labanseg/runtime/effort_model.h"
+#include "labanseg/runtime/limb.h"
+#include "labanseg/runtime/segment_band.h"
+#include "labanseg/runtime/shift_ensemble.h"
+
+namespace labanseg {
+
+enum class SearchMode { kPruned, kDense };
+
+struct LmaOptions {
+  SearchMode search = SearchMode::kPruned;
+  BoundaryParams boundaries;               // sigma (30 Hz frames) and rise threshold (deviation units)
+  // Pruned search: frames where the end effector's speed is a local minimum below this
+  // (body units per second) are the candidate boundaries [4.2].
+  double pruned_speed_threshold = 1.5;
+  double speed_sigma_s = 0.05;             // smoothing of that speed before taking minima
+  EnsembleStandardization standardization = EnsembleStandardization::kModelDefault;
+  int threads = 1;
+};
+
+struct LmaLimbAnalysis {
+  Limb limb = Limb::kRightArm;
+  SegmentBand band;                       // deviation D(a, b); NaN where not evaluated
+  std::vector<float> start_score, end_score;      // row / column means (NaN where none)
+  std::vector<float> start_smooth, end_smooth;    // after the Gaussian
+  std::vector<int> start_minima, end_minima;      // kept boundaries (30 Hz frames)
+  std::vector<int> candidate_frames;      // pruned search: the speed minima; dense: empty
+  std::vector<CandidateSpan> candidates;  // every evaluated segment
+  EnsembleResult ensemble;                // per candidate: deviation, mean and unshifted outputs
+  std::vector<Segment> segments;          // this limb's segments with Effort and confidence
+};
+
+// Analyses one limb track (30 Hz, body frame, as limb_frames() gives). Throws InputError when
+// the track is shorter than the shortest segment, the model does not fit the feature bank, or
+// the ensemble refuses its input.
+LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
+                                 Limb limb, const LmaOptions& options);
+
+// The options an LMA method's parameters (dense, sigma_frames, rise_threshold,
+// pruned_speed_threshold; see `labanseg segment --method lma-paper`) stand for.
+LmaOptions lma_options(const MethodParams& params, int threads);
+
+// Confidence of a segment with deviation `d` among all evaluated candidates: the share of
+// candidates whose deviation is higher (1 = the most agreed-on candidate of the take).
+double deviation_confidence(const std::vector<float>& sorted_deviations, float d);
+
+}  // namespace labanseg

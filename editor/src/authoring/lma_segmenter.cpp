@@ -1,0 +1,131 @@
+#include "labanseg/authoring/lma_segmenter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/limb_signals.h"
+#include "labanseg/runtime/feature_bank.h"
+
+namespace labanseg {
+
+namespace {
+
+std::vector<CandidateSpan> dense_candidates(const SegmentBand& band) {
+  std::vector<CandidateSpan> out;
+  out.reserve(static_cast<std::size_t>(band.candidate_count()));
+  for (int a = 0; a < band.frames(); ++a) {
+    for (int length = band.min_length(); length <= band.max_length(); ++length) {
+      const int b = a + length - 1;
+      if (b >= band.frames()) break;
+      out.push_back(CandidateSpan{a, b});
+    }
+  }
+  return out;
+}
+
+// Speed minima below the threshold, plus the take's first and last frames (a motion may start
+// or end there).
+std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options) {
+  const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
+  std::vector<int> out = {0};
+  for (int m : local_minima(speed)) {
+    if (speed[static_cast<std::size_t>(m)] < options.pruned_speed_threshold) out.push_back(m);
+  }
+  out.push_back(static_cast<int>(frames.size()) - 1);
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<CandidateSpan> pruned_candidates(const SegmentBand& band, const std::vector<int>& bounds) {
+  std::vector<CandidateSpan> out;
+  for (std::size_t p = 0; p < bounds.size(); ++p) {
+    for (std::size_t q = p + 1; q < bounds.size(); ++q) {
+      if (band.contains(bounds[p], bounds[q])) out.push_back(CandidateSpan{bounds[p], bounds[q]});
+      if (bounds[q] - bounds[p] + 1 > band.max_length()) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double deviation_confidence(const std::vector<float>& sorted, float d) {
+  if (sorted.empty() || !std::isfinite(d)) return 0.0;
+  const auto above = sorted.end() - std::upper_bound(sorted.begin(), sorted.end(), d);
+  return static_cast<double>(above) / static_cast<double>(sorted.size());
+}
+
+LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
+                                 Limb limb, const LmaOptions& options) {
+  const int n = static_cast<int>(frames.size());
+  if (n < kMinSegmentFrames) {
+    throw InputError("the take has " + std::to_string(n) + " frames at 30 Hz; segmentation needs at least " +
+                     std::to_string(kMinSegmentFrames) + " (0.67 s)");
+  }
+  std::string message;
+  if (model.check_feature_bank(&message) != Status::kOk) throw InputError(message);
+
+  LmaLimbAnalysis a;
+  a.limb = limb;
+  a.band = SegmentBand(n);
+  FeatureBank bank;
+  if (bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) != Status::kOk) {
+    throw InputError("feature bank: cannot prepare the limb track");
+  }
+  if (options.search == SearchMode::kDense) {
+    a.candidates = dense_candidates(a.band);
+  } else {
+    a.candidate_frames = pruned_boundaries(frames, options);
+    a.candidates = pruned_candidates(a.band, a.candidate_frames);
+  }
+  if (a.candidates.empty()) return a;  // no candidate pair fits the length range
+
+  EnsembleOptions ensemble;
+  ensemble.standardization = options.standardization;
+  ensemble.threads = options.threads;
+  const Status s = evaluate_shift_ensemble(
+      model, bank, Span<const CandidateSpan>(a.candidates.data(), a.candidates.size()), ensemble, a.ensemble);
+  if (s != Status::kOk) throw InputError(std::string("shift ensemble: ") + status_message(s));
+  for (std::size_t c = 0; c < a.candidates.size(); ++c) {
+    a.band.set(a.candidates[c].first, a.candidates[c].last, a.ensemble.deviation[c]);
+  }
+
+  const std::size_t frames_n = static_cast<std::size_t>(n);
+  a.start_score.resize(frames_n);
+  a.end_score.resize(frames_n);
+  a.start_smooth.resize(frames_n);
+  a.end_smooth.resize(frames_n);
+  start_end_scores(a.band, Span<float>(a.start_score), Span<float>(a.end_score));
+  // Pruned scores are sparse: smoothing across candidates that lie far apart would blur
+  // unrelated boundaries, so the Gaussian runs over frames and skips the NaN between them.
+  gaussian_smooth(Span<const float>(a.start_score), options.boundaries.sigma_frames, Span<float>(a.start_smooth));
+  gaussian_smooth(Span<const float>(a.end_score), options.boundaries.sigma_frames, Span<float>(a.end_smooth));
+  a.start_minima = significant_minima(Span<const float>(a.start_smooth), options.boundaries.rise_threshold);
+  a.end_minima = significant_minima(Span<const float>(a.end_smooth), options.boundaries.rise_threshold);
+  const std::vector<FrameSpan> spans = pair_boundaries(a.band, a.start_minima, a.end_minima);
+
+  std::vector<float> sorted = a.ensemble.deviation;
+  std::sort(sorted.begin(), sorted.end());
+  // Candidate index of each (first, last) for looking up the Effort outputs of a segment.
+  for (const FrameSpan& span : spans) {
+    Segment seg;
+    seg.start_frame30 = span.first;
+    seg.end_frame30 = span.last;
+    seg.limb = limb_name(limb);
+    seg.confidence = deviation_confidence(sorted, span.score);
+    const auto it = std::find_if(a.candidates.begin(), a.candidates.end(), [&](const CandidateSpan& c) {
+      return c.first == span.first && c.last == span.last;
+    });
+    if (it != a.candidates.end()) {
+      const std::size_t c = static_cast<std::size_t>(it - a.candidates.begin());
+      seg.has_effort = true;
+      std::copy(&a.ensemble.mean_outputs[c * kEffortOutputCount],
+                &a.ensemble.mean_outputs[(c + 1) * kEffortOutputCount], seg.effort.begin());
+    }
+    a.segments.push_back(seg);
+  }
+  return a;
+}
+
+}  // namespace labanseg

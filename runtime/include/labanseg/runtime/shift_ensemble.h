@@ -1,0 +1,82 @@
+// The shift ensemble's disagreement over candidate segments (paper 4.2, Eq. 1-2; DESIGN.md
+// method steps 8 and 11).
+//
+// For a candidate segment [a, b] (30 Hz frames, inclusive) classifier (i, j) of the model reads
+// frames [a+i, b+j]; x_ij is its 12-vector, m the mean over the (2s+1)^2 classifiers, and the
+// deviation d(a, b) = mean over (i, j) of |m - x_ij|_1. Low deviation = the classifiers agree =
+// the paper's evidence that [a, b] is a whole motion.
+//
+// Cost. The features of a frame range are computed once however many classifiers read it; the
+// candidates are processed in chunks, and within a chunk each classifier runs as one batched
+// matrix product over the chunk (Eigen, private to the runtime). Work is split over
+// `threads` threads by chunk; results do not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "labanseg/runtime/effort_model.h"
+#include "labanseg/runtime/feature_bank.h"
+#include "labanseg/runtime/span.h"
+#include "labanseg/runtime/status.h"
+
+namespace labanseg {
+
+struct CandidateSpan {
+  int first = 0;  // 30 Hz frames, inclusive
+  int last = 0;
+};
+
+struct EnsembleResult {
+  std::vector<float> deviation;     // one per candidate (Eq. 1)
+  std::vector<float> mean_outputs;  // 12 per candidate (Eq. 2), factor-major
+  std::vector<float> unshifted;     // 12 per candidate: classifier (0, 0)
+};
+
+// How inputs are standardised before the nets (EffortModel::standardization()).
+enum class EnsembleStandardization {
+  kModelDefault,  // per-group models: over the candidates' unshifted windows; else training stats
+  kCandidates,    // over the candidates' unshifted windows (test-time standardisation)
+  kTraining,      // with the model's training mean/std
+};
+
+struct EnsembleOptions {
+  EnsembleStandardization standardization = EnsembleStandardization::kModelDefault;
+  int threads = 1;              // >= 1
+  int chunk_candidates = 2048;  // candidates per batched chunk
+};
+
+// Evaluates every candidate of one limb track. `bank` must be prepared with
+// pad_frames >= model.max_shift() (ranges reach s frames beyond a candidate). Allocates (an
+// offline and per-take call, not a per-frame one). Returns kInvalidArgument for an empty
+// model, a candidate shorter than 2 frames or reaching beyond the padding; kVersionMismatch
+// when the model was built for another feature bank.
+Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank,
+                               Span<const CandidateSpan> candidates, const EnsembleOptions& options,
+                               EnsembleResult& out);
+
+// Test-time standardiser over the unshifted windows of `candidates` (the model's inputs).
+Status candidate_standardizer(const EffortModel& model, const FeatureBank& bank,
+                              Span<const CandidateSpan> candidates, EffortStandardizer& out);
+
+// The two steps the offline evaluation above and the causal stream segmenter
+// (stream_segmenter.h) share, so that both compute the same numbers. Neither allocates.
+
+// Floats of scratch evaluate_shift_rows() needs for `count` vectors (0 for an empty model).
+std::size_t shift_rows_scratch_size(const EffortModel& model, int count);
+
+// Classifier `shift` on `count` standardised input vectors: vector c is row
+// row_index[c * index_stride] of `rows` (row-major, U = model.input_count() floats a row).
+// Writes out[c * 12 + 3 * factor + element]. Products are Eigen's coefficient-based kernels over
+// `scratch`, so a vector's outputs do not depend on `count`. kInvalidArgument for a bad shift,
+// a row index outside `rows` or a wrong-sized `out`; kBufferTooSmall for short scratch.
+Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float> rows,
+                           const std::int32_t* row_index, std::size_t index_stride, int count,
+                           Span<float> out, Span<float> scratch);
+
+// Eq. 1-2 for one candidate: `outputs` holds the 12 outputs of each of `shift_count`
+// classifiers (shift-major). Writes their mean to `mean12` and returns the deviation
+// d = mean over the classifiers of |m - x_k|_1 (0 for shift_count < 1).
+float ensemble_deviation(Span<const float> outputs, int shift_count, Span<float> mean12);
+
+}  // namespace labanseg
