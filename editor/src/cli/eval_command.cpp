@@ -1,0 +1,222 @@
+// `labanseg eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...]
+//  [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--json] [--chart FILE.png]`:
+//  every method side by side
+// in the layout of the paper's Table 3, behaviour-level boundary recall/precision and the
+// pair-AUC diagnostic (DESIGN.md "Evaluation").
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "eval_inputs.h"
+#include "labanseg/authoring/params_file.h"
+#include "labanseg/authoring/score_chart.h"
+
+namespace labanseg::cli {
+
+namespace {
+
+struct Run {
+  MethodEvaluation ev;
+  std::string params_source;  // "defaults" or the params file
+};
+
+std::string params_text(const MethodParams& params) {
+  std::string s;
+  char buf[64];
+  for (const auto& [name, value] : params) {
+    std::snprintf(buf, sizeof buf, "%g", value);
+    s += (s.empty() ? "" : " ") + name + "=" + buf;
+  }
+  return s;
+}
+
+void print_row(const char* label, const std::vector<Run>& runs,
+               const std::function<std::string(const Run&)>& cell) {
+  std::printf("%-30s", label);
+  for (const Run& r : runs) std::printf(" %10s", cell(r).c_str());
+  std::printf("\n");
+}
+
+std::string fmt(const char* format, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& takes,
+                 double tolerance) {
+  int spans = 0, annotators = 0;
+  for (const EvalTake& t : takes) {
+    spans += static_cast<int>(t.truth.size());
+    annotators += static_cast<int>(spans_by_annotator(t.truth).size());
+  }
+  std::printf(
+      "%zu take(s), %d manual span(s) from %d annotator segmentation(s), tolerance %.2f s\n",
+      takes.size(), spans, annotators, tolerance);
+  for (const EvalTake& t : takes) {
+    std::printf("  %s: %.2f s, %zu span(s)%s\n", t.path.c_str(), t.take.duration_s(),
+                t.truth.size(),
+                t.behaviours.empty()
+                    ? ""
+                    : (", " + std::to_string(t.behaviours.size()) + " behaviour(s)").c_str());
+  }
+  std::printf("\n%-30s", "");
+  for (const Run& r : runs) std::printf(" %10s", r.ev.method.c_str());
+  std::printf("\n");
+  print_row("Matched", runs, [](const Run& r) { return std::to_string(r.ev.counts.matched); });
+  print_row("Unmatched in manual", runs,
+            [](const Run& r) { return std::to_string(r.ev.counts.unmatched_manual); });
+  print_row("Unmatched in automatic", runs,
+            [](const Run& r) { return std::to_string(r.ev.counts.unmatched_auto); });
+  print_row("Similarity score", runs,
+            [](const Run& r) { return fmt("%.1f", r.ev.counts.similarity()); });
+  if (takes.size() > 1) {
+    for (std::size_t k = 0; k < takes.size(); ++k) {
+      const std::string label =
+          "  similarity " + takes[k].path.substr(takes[k].path.find_last_of('/') + 1);
+      print_row(label.substr(0, 30).c_str(), runs,
+                [k](const Run& r) { return fmt("%.1f", r.ev.per_take[k].counts.similarity()); });
+    }
+  }
+  print_row("Automatic segments", runs, [](const Run& r) { return std::to_string(r.ev.segments); });
+  print_row("Pair AUC", runs, [](const Run& r) {
+    return std::isnan(r.ev.pair_auc) ? std::string("n/a") : fmt("%.3f", r.ev.pair_auc);
+  });
+  print_row("Candidate pairs (matching)", runs, [](const Run& r) {
+    return r.ev.pairs == 0
+               ? std::string("-")
+               : std::to_string(r.ev.pairs) + " (" + std::to_string(r.ev.positive_pairs) + ")";
+  });
+  bool behaviours = false;
+  for (const Run& r : runs) behaviours = behaviours || r.ev.has_behaviours;
+  if (behaviours) {
+    print_row("Behaviour boundary recall", runs, [](const Run& r) {
+      return fmt("%.2f", r.ev.behaviour.recall()) + " " +
+             std::to_string(r.ev.behaviour.truth_recalled) + "/" +
+             std::to_string(r.ev.behaviour.truth_boundaries);
+    });
+    print_row("Behaviour boundary precision", runs, [](const Run& r) {
+      return fmt("%.2f", r.ev.behaviour.precision()) + " " +
+             std::to_string(r.ev.behaviour.detected_near_truth) + "/" +
+             std::to_string(r.ev.behaviour.detected_boundaries);
+    });
+  }
+  std::printf("\nparameters\n");
+  for (const Run& r : runs) {
+    std::printf("  %-9s %s  (%s)\n", r.ev.method.c_str(), params_text(r.ev.params).c_str(),
+                r.params_source.c_str());
+  }
+}
+
+nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>& takes,
+                       double tolerance) {
+  nlohmann::json j;
+  j["tolerance_s"] = tolerance;
+  nlohmann::json jt = nlohmann::json::array();
+  for (const EvalTake& t : takes) {
+    jt.push_back({{"take", t.path},
+                  {"duration_s", t.take.duration_s()},
+                  {"manual_spans", t.truth.size()},
+                  {"annotators", spans_by_annotator(t.truth).size()},
+                  {"behaviours", t.behaviours.size()}});
+  }
+  j["takes"] = jt;
+  nlohmann::json jm = nlohmann::json::array();
+  for (const Run& r : runs) {
+    const MethodEvaluation& ev = r.ev;
+    nlohmann::json m;
+    m["method"] = ev.method;
+    m["params"] = ev.params;
+    m["params_source"] = r.params_source;
+    m["matched"] = ev.counts.matched;
+    m["unmatched_manual"] = ev.counts.unmatched_manual;
+    m["unmatched_auto"] = ev.counts.unmatched_auto;
+    m["similarity"] = ev.counts.similarity();
+    m["segments"] = ev.segments;
+    m["pair_auc"] = std::isnan(ev.pair_auc) ? nlohmann::json(nullptr) : nlohmann::json(ev.pair_auc);
+    m["pairs"] = ev.pairs;
+    m["positive_pairs"] = ev.positive_pairs;
+    if (ev.has_behaviours) {
+      m["behaviour"] = {{"recall", ev.behaviour.recall()},
+                        {"precision", ev.behaviour.precision()},
+                        {"truth_boundaries", ev.behaviour.truth_boundaries},
+                        {"truth_recalled", ev.behaviour.truth_recalled},
+                        {"detected_boundaries", ev.behaviour.detected_boundaries},
+                        {"detected_near_truth", ev.behaviour.detected_near_truth}};
+    }
+    nlohmann::json per_take = nlohmann::json::array();
+    for (const TakeEvaluation& te : ev.per_take) {
+      nlohmann::json p = {{"take", te.take},
+                          {"segments", te.segments},
+                          {"matched", te.counts.matched},
+                          {"unmatched_manual", te.counts.unmatched_manual},
+                          {"unmatched_auto", te.counts.unmatched_auto},
+                          {"similarity", te.counts.similarity()}};
+      if (te.has_behaviours) {
+        p["behaviour_recall"] = te.behaviour.recall();
+        p["behaviour_precision"] = te.behaviour.precision();
+      }
+      per_take.push_back(p);
+    }
+    m["per_take"] = per_take;
+    jm.push_back(m);
+  }
+  j["methods"] = jm;
+  return j;
+}
+
+}  // namespace
+
+int run_eval(int argc, char** argv) {
+  ListArgs lists(argc, argv, 2, {"--truth", "--behaviours", "--params"});
+  const Args args(lists.argc(), lists.argv(), 1, {"--json"});
+  args.allow_only({"--json", "--method", "--tolerance", "--chart", "--model", "--threads"});
+  const double tolerance = tolerance_option(args);
+
+  // Parameter files first: they are small, and a bad one should fail before takes load.
+  std::map<std::string, std::pair<MethodParams, std::string>> from_files;
+  std::vector<std::string> file_methods;
+  for (const std::string& path : lists.list("--params")) {
+    const ParamsFile f = read_params_file(path);
+    if (from_files.count(f.method)) throw UsageError{"two --params files for method " + f.method};
+    from_files[f.method] = {f.params, path};
+    file_methods.push_back(f.method);
+  }
+  const std::vector<std::string> methods =
+      args.has("--method") ? parse_method_list(args.value("--method"))
+                           : (file_methods.empty() ? parse_method_list("all") : file_methods);
+  for (const std::string& m : file_methods) parse_method_list(m);  // unknown method in a file
+
+  const std::vector<EvalTake> takes =
+      load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"));
+  EffortModel model;
+  const MethodContext context = method_context(args, methods, model);
+
+  std::vector<Run> runs;
+  for (const std::string& name : methods) {
+    const auto method = make_method(name);
+    const auto it = from_files.find(name);
+    const MethodParams params =
+        resolve_params(*method, it == from_files.end() ? MethodParams{} : it->second.first);
+    runs.push_back({evaluate_method(*method, params, takes, tolerance, context),
+                    it == from_files.end() ? std::string("defaults") : it->second.second});
+  }
+
+  if (args.has("--chart")) {
+    std::vector<ScoreBar> bars;
+    for (const Run& r : runs) bars.push_back({r.ev.method, r.ev.counts.similarity()});
+    write_score_chart_png(args.value("--chart"), "Similarity score to manual segmentation", bars);
+  }
+  if (args.flag("--json")) {
+    std::printf("%s\n", to_json(runs, takes, tolerance).dump(2).c_str());
+  } else {
+    print_table(runs, takes, tolerance);
+    if (args.has("--chart")) std::printf("\nchart     %s\n", args.value("--chart").c_str());
+  }
+  return 0;
+}
+
+}  // namespace labanseg::cli

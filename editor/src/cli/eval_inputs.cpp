@@ -1,0 +1,94 @@
+#include "eval_inputs.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "effort_model_path.h"
+#include "labanseg/authoring/effort_model_builder.h"
+#include "labanseg/authoring/segmentation.h"
+
+namespace labanseg::cli {
+
+ListArgs::ListArgs(int argc, char** argv, int first, const std::vector<std::string>& list_options) {
+  rest_.emplace_back("labanseg");
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (std::find(list_options.begin(), list_options.end(), a) == list_options.end()) {
+      rest_.push_back(a);
+      continue;
+    }
+    std::vector<std::string>& values = lists_[a];
+    const std::size_t before = values.size();
+    while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
+      values.emplace_back(argv[++i]);
+    if (values.size() == before) throw UsageError{"option " + a + " needs at least one file"};
+  }
+  for (std::string& s : rest_) pointers_.push_back(s.data());
+}
+
+std::vector<std::string> ListArgs::list(const std::string& option) const {
+  const auto it = lists_.find(option);
+  return it == lists_.end() ? std::vector<std::string>{} : it->second;
+}
+
+std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
+                                      const std::vector<std::string>& truth,
+                                      const std::vector<std::string>& behaviours) {
+  if (takes.empty()) throw UsageError{"expected at least one TAKE file"};
+  if (truth.size() != takes.size()) {
+    throw UsageError{"expected one --truth CSV per TAKE (" + std::to_string(takes.size()) +
+                     " take(s), " + std::to_string(truth.size()) + " truth file(s))"};
+  }
+  if (!behaviours.empty() && behaviours.size() != takes.size()) {
+    throw UsageError{"expected one --behaviours CSV (or -) per TAKE (" +
+                     std::to_string(takes.size()) + " take(s), " +
+                     std::to_string(behaviours.size()) + " behaviour file(s))"};
+  }
+  std::vector<EvalTake> out;
+  for (std::size_t i = 0; i < takes.size(); ++i) {
+    out.push_back(load_eval_take(takes[i], truth[i], behaviours.empty() ? "" : behaviours[i]));
+  }
+  return out;
+}
+
+std::vector<std::string> parse_method_list(const std::string& text) {
+  const std::vector<std::string> known = method_names();
+  if (text == "all") return known;
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name.empty()) continue;
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw UsageError{"unknown method '" + name + "' (known: " + list + ", or all)"};
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  if (out.empty()) throw UsageError{"--method names no method"};
+  return out;
+}
+
+double tolerance_option(const Args& args) {
+  const double t = args.number("--tolerance", 0.5);
+  if (!(t > 0.0 && t <= 10.0)) throw UsageError{"--tolerance must be in (0, 10] seconds"};
+  return t;
+}
+
+MethodContext method_context(const Args& args, const std::vector<std::string>& methods,
+                             EffortModel& storage) {
+  MethodContext context;
+  const long long threads = args.integer("--threads", 1);
+  if (threads < 1 || threads > 256) throw UsageError{"--threads is 1..256"};
+  context.threads = static_cast<int>(threads);
+  bool needs_model = args.has("--model");
+  for (const std::string& m : methods) needs_model = needs_model || m == "lma" || m == "lma-paper";
+  if (needs_model) {
+    storage = read_effort_model_file(effort_model_path(args.value("--model")));
+    context.effort_model = &storage;
+  }
+  return context;
+}
+
+}  // namespace labanseg::cli

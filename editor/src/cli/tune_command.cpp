@@ -1,0 +1,54 @@
+// `labanseg tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S]
+//  [--max-evaluations N] [--model MODEL] [--threads N]`: grid descent over the method's granularity
+//  parameters on the
+// similarity score summed over the takes (paper 5.1; param_tuner.h), written as a params file.
+#include <cstdio>
+
+#include "commands.h"
+#include "eval_inputs.h"
+#include "labanseg/authoring/param_tuner.h"
+#include "labanseg/authoring/params_file.h"
+
+namespace labanseg::cli {
+
+int run_tune(int argc, char** argv) {
+  ListArgs lists(argc, argv, 2, {"--truth"});
+  const Args args(lists.argc(), lists.argv(), 1, {});
+  args.allow_only(
+      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads"});
+  if (!args.has("--method")) throw UsageError{"--method M is required"};
+  if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
+  const std::vector<std::string> names = parse_method_list(args.value("--method"));
+  if (names.size() != 1) throw UsageError{"tune takes one --method at a time"};
+  TuneOptions options;
+  options.tolerance_s = tolerance_option(args);
+  const long long max_eval = args.integer("--max-evaluations", options.max_evaluations);
+  if (max_eval < 1 || max_eval > 100000)
+    throw UsageError{"--max-evaluations must be in [1, 100000]"};
+  options.max_evaluations = static_cast<int>(max_eval);
+
+  const std::vector<EvalTake> takes = load_eval_takes(args.positional(), lists.list("--truth"), {});
+  EffortModel model;
+  const MethodContext context = method_context(args, names, model);
+  const auto method = make_method(names.front());
+  const TuneResult r = tune_method(*method, resolve_params(*method, {}), takes, options, context);
+
+  ParamsFile f;
+  f.method = method->name();
+  f.params = r.params;
+  for (const EvalTake& t : takes) f.tuned_on.push_back(t.path);
+  f.score = r.score;
+  write_params_file(args.value("--out"), f);
+
+  std::printf(
+      "tuned %s on %zu take(s), tolerance %.2f s: similarity %.1f -> %.1f in %d evaluations\n",
+      f.method.c_str(), takes.size(), options.tolerance_s, r.start_score, r.score, r.evaluations);
+  for (const ParamSpec& p : method->params()) {
+    std::printf("  %-18s %-10g %s%s\n", p.name.c_str(), r.params.at(p.name), p.unit.c_str(),
+                p.tuned ? "" : "  (not tuned)");
+  }
+  std::printf("wrote %s\n", args.value("--out").c_str());
+  return 0;
+}
+
+}  // namespace labanseg::cli
