@@ -1,0 +1,136 @@
+// `labanseg bench` cases for the runtime stream segmenter (bench_stream.h).
+#include "bench_stream.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "effort_model_path.h"
+#include "labanseg/authoring/effort_model_builder.h"
+#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/synthetic_effort_model.h"
+#include "labanseg/authoring/take_loader.h"
+#include "labanseg/authoring/take_roles.h"
+#include "labanseg/runtime/stream_segmenter.h"
+
+namespace labanseg::cli {
+namespace {
+
+EffortModel stream_bench_model(std::string& which) {
+  try {
+    const std::string path = effort_model_path("");
+    which = path;
+    return read_effort_model_file(path);
+  } catch (const InputError&) {
+    which = "synthetic model with the paper's sizes (no trained model found)";
+    return load_synthetic_effort_model(SyntheticModelShape{});
+  }
+}
+
+struct PushTimes {
+  std::vector<double> us;  // per push (+ poll), microseconds
+  double total_s = 0.0;
+  double duration_s = 0.0;  // of the take
+  int events = 0;
+  std::size_t context_bytes = 0;
+};
+
+// Streams the take once through a fresh context, timing every push + poll.
+PushTimes time_take(const EffortModel& model, const Take& take) {
+  const RoleMap roles = take_roles(take);
+  std::vector<std::string_view> names;
+  for (const Joint& j : take.skeleton.joints) names.push_back(j.name);
+  StreamSkeleton skeleton;
+  skeleton.joint_names = Span<const std::string_view>(names.data(), names.size());
+  skeleton.roles = &roles;
+  skeleton.native_fps = take.fps;
+  StreamSegmenter seg;
+  std::string message;
+  if (StreamSegmenter::create(model, skeleton, {}, seg, &message) != Status::kOk) throw InputError(message);
+  StreamContext ctx;
+  if (seg.make_context(ctx) != Status::kOk) throw InputError("stream bench: cannot make a context");
+  const WorldTracks world = forward_kinematics(take);
+  std::vector<float> xyz(static_cast<std::size_t>(world.joint_count) * 3 * static_cast<std::size_t>(take.frame_count));
+  for (int f = 0; f < take.frame_count; ++f) {
+    for (int j = 0; j < world.joint_count; ++j) {
+      for (int a = 0; a < 3; ++a) {
+        xyz[(static_cast<std::size_t>(f) * world.joint_count + j) * 3 + a] = static_cast<float>(world.position_at(f, j)[a]);
+      }
+    }
+  }
+  PushTimes t;
+  t.us.reserve(static_cast<std::size_t>(take.frame_count));
+  t.context_bytes = ctx.memory_bytes();
+  SegmentEvent events[16];
+  const std::size_t stride = static_cast<std::size_t>(world.joint_count) * 3;
+  for (int f = 0; f < take.frame_count; ++f) {
+    const Span<const float> frame(xyz.data() + static_cast<std::size_t>(f) * stride, stride);
+    const auto t0 = std::chrono::steady_clock::now();
+    (void)seg.push(ctx, frame, f / take.fps);
+    t.events += seg.poll(ctx, Span<SegmentEvent>(events));
+    const auto t1 = std::chrono::steady_clock::now();
+    t.us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  for (double us : t.us) t.total_s += us * 1e-6;
+  t.duration_s = take.duration_s();
+  return t;
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+void print_line(const char* name, double figure, const char* unit, const char* relation, double target) {
+  std::printf("%-44s %10.3f %-3s target %s %8.3f %-3s ratio %.3f\n", name, figure, unit, relation, target, unit,
+              figure / target);
+}
+
+void report(const char* label, const PushTimes& t, bool per_core) {
+  const double median = quantile(t.us, 0.5), p99 = quantile(t.us, 0.99), worst = quantile(t.us, 1.0);
+  std::printf("  %s: %zu pushes, %d events, p99 %.1f us, max %.1f us, context %zu KiB\n", label, t.us.size(), t.events,
+              p99, worst, t.context_bytes / 1024);
+  char name[64];
+  std::snprintf(name, sizeof name, "stream_push_%s (median, one character)", label);
+  print_line(name, median, "us", "<=", 50.0);
+  std::snprintf(name, sizeof name, "stream_push_%s (p99, one character)", label);
+  print_line(name, p99, "us", "<=", 50.0);
+  if (per_core) {
+    // One core spends total_s per duration_s of motion for one character.
+    const double characters = t.duration_s / t.total_s;
+    std::snprintf(name, sizeof name, "stream_characters (%s input, one core)", label);
+    print_line(name, characters, "chr", ">=", 1.0);
+  }
+}
+
+}  // namespace
+
+void bench_stream(const std::function<bool(const char*)>& wanted, const std::string& data_dir) {
+  if (!wanted("stream")) return;
+  std::string which;
+  const EffortModel model = stream_bench_model(which);
+  std::printf("(stream: model %s)\n", which.c_str());
+  std::string sample = "assets/takes/sample.bvh";
+#ifdef LABANSEG_SOURCE_DIR
+  if (!std::filesystem::exists(sample)) sample = std::string(LABANSEG_SOURCE_DIR) + "/" + sample;
+#endif
+  // Medians of three runs of the whole take (the machine is noisy).
+  auto best_of = [&](const Take& take) {
+    std::vector<PushTimes> runs;
+    for (int r = 0; r < 3; ++r) runs.push_back(time_take(model, take));
+    std::sort(runs.begin(), runs.end(), [](const PushTimes& a, const PushTimes& b) { return a.total_s < b.total_s; });
+    return runs[1];
+  };
+  report("30hz", best_of(load_take(sample)), true);
+  const std::string amc = data_dir + "/cmu86/86_01.amc";
+  if (std::filesystem::exists(amc)) {
+    report("120hz", best_of(load_take(amc)), true);
+  } else {
+    std::printf("stream_push_120hz: skipped, no %s\n", amc.c_str());
+  }
+}
+
+}  // namespace labanseg::cli
