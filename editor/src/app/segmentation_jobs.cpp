@@ -1,0 +1,99 @@
+// SegmentationJobs (editor_panels.h): one worker thread running compute_proposals; the newest
+// request wins and cancels the one running.
+#include <chrono>
+
+#include "labanseg/editor_panels.h"
+
+namespace labanseg {
+
+SegmentationJobs::SegmentationJobs() : worker_([this] { run(); }) {}
+
+SegmentationJobs::~SegmentationJobs() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+    cancel_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+void SegmentationJobs::request(std::shared_ptr<const LoadedTake> take,
+                               std::shared_ptr<const EffortModel> model, const std::string& method,
+                               const MethodParams& params, std::uint64_t generation) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = Request{std::move(take), std::move(model), method, params, generation};
+    has_request_ = true;
+    if (running_) cancel_ = true;
+  }
+  wake_.notify_all();
+}
+
+bool SegmentationJobs::poll(Result& out) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (done_.empty()) return false;
+  out = std::move(done_.front());
+  done_.erase(done_.begin());
+  return true;
+}
+
+bool SegmentationJobs::busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return running_ || has_request_;
+}
+
+std::string SegmentationJobs::stage() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stage_;
+}
+
+bool SegmentationJobs::wait_idle(double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (busy()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+void SegmentationJobs::run() {
+  for (;;) {
+    Request req;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return quit_ || has_request_; });
+      if (quit_) return;
+      req = std::move(pending_);
+      has_request_ = false;
+      running_ = true;
+      cancel_ = false;
+      stage_ = "starting";
+    }
+    progress_ = 0.f;
+    Result r;
+    r.generation = req.generation;
+    try {
+      r.set = compute_proposals(
+          *req.take, req.model.get(), req.method, req.params,
+          [this](float f, const char* stage) {
+            progress_ = f;
+            std::lock_guard<std::mutex> lock(mutex_);
+            stage_ = stage;
+          },
+          &cancel_);
+      r.set.generation = req.generation;
+      r.ok = true;
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = false;
+    // A cancelled job's (empty) result is dropped: a newer request is queued.
+    if (!cancel_ || !r.ok) {
+      if (!has_request_) done_.push_back(std::move(r));
+    }
+  }
+}
+
+}  // namespace labanseg

@@ -1,0 +1,24 @@
+# UI tests of labanseg-editor: the real window under Xvfb with Mesa's llvmpipe, driven by
+# ImGui input (ui_driver.h). Registered only when xvfb-run exists (.ci/install-deps installs
+# xvfb); the crash-recovery case runs in its own process (it forks the editor and kills it).
+add_executable(editor_ui_tests editor_ui_test.cpp ui_driver.cpp)
+target_link_libraries(editor_ui_tests PRIVATE labanseg_editor_app labanseg_test_main)
+target_include_directories(editor_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+labanseg_warnings(editor_ui_tests)
+
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(STATUS "editor UI tests: xvfb-run not found; not registered (apt-get install xvfb)")
+  return()
+endif()
+set(LABANSEG_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x900x24")
+add_test(NAME editor_ui_tests COMMAND ${LABANSEG_XVFB} $<TARGET_FILE:editor_ui_tests> "--test-case-exclude=*crash*,docs*")
+add_test(NAME editor_crash_recovery COMMAND ${LABANSEG_XVFB} $<TARGET_FILE:editor_ui_tests> "--test-case=*crash*")
+add_test(NAME editor_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_cli.sh $<TARGET_FILE:labanseg-editor>
+         ${LABANSEG_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/editor_cli_scratch)
+set(editor_tests editor_ui_tests editor_crash_recovery editor_cli)
+# Mesa and X11 keep allocations alive until exit; leak reports there are not ours. xvfb-run -a
+# picks a free display by looking for lock files, which races when two start at once: one at a
+# time.
+set_tests_properties(${editor_tests} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")

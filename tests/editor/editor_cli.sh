@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# labanseg-editor from the command line, headless under Xvfb: a screenshot of a real take, and
+# one-line errors with a non-zero exit for bad input. Usage: editor_cli.sh EDITOR DATA_DIR SCRATCH
+set -euo pipefail
+editor="$1"; data="$2"; scratch="$3"
+rm -rf "$scratch"; mkdir -p "$scratch"
+export LABANSEG_AUTOSAVE_DIR="$scratch/autosave" LABANSEG_CONFIG_DIR="$scratch/config"
+xvfb() { xvfb-run -a -s "-screen 0 1600x900x24" "$@"; }
+fail() { echo "FAIL: $*"; exit 1; }
+
+xvfb "$editor" "$data/cmu86/86_01.amc" --screenshot "$scratch/shot.png" --frames 3 \
+  --panel-screenshots "$scratch/panel" > "$scratch/out.txt" 2>&1 || { cat "$scratch/out.txt"; fail "screenshot run"; }
+python3 - "$scratch" <<'PY'
+import struct, sys
+d = sys.argv[1]
+def size(p):
+    with open(p, 'rb') as f:
+        h = f.read(24)
+    assert h[:8] == b'\x89PNG\r\n\x1a\n', p
+    return struct.unpack('>II', h[16:24])
+assert size(d + '/shot.png') == (1600, 900), size(d + '/shot.png')
+for p in ['viewport', 'timeline', 'heatmap', 'effort', 'parameters', 'state-machine']:
+    w, h = size(d + '/panel-' + p + '.png')
+    assert w > 200 and h > 100, (p, w, h)
+PY
+
+# Bad input: a missing take, a file that is not a take, a bad option. One line, non-zero.
+check_error() {
+  local expect="$1"; shift
+  if xvfb "$editor" "$@" > "$scratch/err.txt" 2>&1; then fail "expected failure: $*"; fi
+  grep -q -- "$expect" "$scratch/err.txt" || { cat "$scratch/err.txt"; fail "message lacks '$expect'"; }
+}
+check_error "nope.bvh" "$scratch/nope.bvh" --screenshot "$scratch/x.png"
+printf 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n' > "$scratch/bad.bvh"
+check_error "bad.bvh:" "$scratch/bad.bvh" --screenshot "$scratch/x.png"
+check_error "unknown option --frobnicate" --frobnicate
+check_error "--frames expects a number" --frames lots
+echo "editor_cli: 1 passed, 0 failed"
