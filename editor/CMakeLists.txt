@@ -19,6 +19,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/app/CMakeLists.txt")
   add_subdirectory(src/app)
 endif()
 
-target_compile_definitions(labanseg PRIVATE LABANSEG_DEFAULT_DATA_DIR="${LABANSEG_SHARED_DATA}")
+target_compile_definitions(labanseg PRIVATE LABANSEG_DEFAULT_DATA_DIR="${LABANSEG_SHARED_DATA}"
+                           LABANSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # `cmake --build . --target bench` runs every benchmark (never part of the tests).
 add_custom_target(bench COMMAND labanseg bench DEPENDS labanseg USES_TERMINAL)

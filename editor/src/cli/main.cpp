@@ -19,9 +19,23 @@ struct Command {
 const Command kCommands[] = {
     {"info", labanseg::cli::run_info,
      "info TAKE [--json] [--asf FILE.asf] [--roles FILE.json]   format, joints, roles, frames, fps, gaps"},
+    {"segment", labanseg::cli::run_segment,
+     "segment TAKE [--method lma|lma-paper|velocity|kcs|pca|grid|random] [--model MODEL] [--search pruned|dense] "
+     "[--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png] [--truth CSV] [--threads N]"},
+    {"bench", labanseg::cli::run_bench, "bench [--only NAME]   benchmarks: figure, target, ratio"},
+    {"eval", labanseg::cli::run_eval,
+     "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--json] [--chart FILE.png]   Table 3: methods against manual segments"},
+    {"tune", labanseg::cli::run_tune,
+     "tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S] [--max-evaluations N] [--model MODEL] [--threads N]   grid descent of a method's granularity parameters"},
     {"make-sample", labanseg::cli::run_make_sample,
      "make-sample [--out assets/takes/sample.bvh] [--truth assets/takes/sample.truth.csv] [--seed N]   synthetic sample take + true spans"},
-    {"bench", labanseg::cli::run_bench, "bench [--only NAME]   benchmarks: figure, target, ratio"},
+    {"train", labanseg::cli::run_train,
+     "train [--corpus DIR] --out MODEL [--restarts N] [--max-shift S] [--seed N] [--threads N] [--no-standardize] [--pca] [--report docs/effort.md]   train the Effort classifier"},
+    {"effort", labanseg::cli::run_effort,
+     "effort TAKE... [--model MODEL] [--start-frame A --end-frame B] [--arm auto|left|right] [--no-standardize] [--json]   Effort of whole takes or a frame range"},
+    {"export", labanseg::cli::run_export,
+     "export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE] [--state-machine IN.json] [--sidecar OUT.json]\n"
+     "                   [--asf FILE.asf] --out FILE.glb   accepted segments as glTF clips + state machine (docs/export.md)"},
 };
 
 void print_help() {
