@@ -11,9 +11,10 @@ namespace labanseg {
 namespace {
 
 constexpr int kMargin = 56;       // left/bottom room for tick labels (px)
-constexpr int kCurvePx = 90;      // height of the end-score strip / width of the start-score strip
+constexpr int kCurvePx = 70;      // height of a limb's score strip
 constexpr int kGapPx = 8;
 constexpr int kRowPx = 22;        // one timeline row
+constexpr int kBandRowPx = 2;     // pixels per segment length (30 Hz frame) in the band
 constexpr Rgb kOffBand{236, 236, 236};
 constexpr Rgb kNotEvaluated{200, 200, 205};
 constexpr Rgb kMinimum{220, 40, 40};
@@ -37,106 +38,117 @@ void value_range(const std::vector<float>& values, float& lo, float& hi) {
   if (!(hi > lo)) hi = lo + 1e-6f;
 }
 
-struct Panel {
-  int x0 = 0, y0 = 0;  // top-left of the heatmap square
-  int side = 0;        // pixels
-  int frames = 0;
+// Every row of the picture shares one time axis: x = time in the take.
+struct TimeAxis {
+  int x0 = 0;            // pixel of frame 0
   double px_per_frame = 1.0;
-  int px(int frame) const { return static_cast<int>(std::floor(frame * px_per_frame)); }
+  int px(double frame) const { return x0 + static_cast<int>(std::floor(frame * px_per_frame)); }
 };
 
-void draw_time_ticks_x(Canvas& canvas, int x0, int x_span, int y, int frames, bool labels) {
+void draw_time_ticks(Canvas& canvas, const TimeAxis& axis, int frames, int y, bool labels) {
   const double seconds = frames / 30.0;
-  for (double t : nice_ticks(0.0, seconds, 8)) {
-    const int x = x0 + static_cast<int>(std::lround(t / seconds * x_span));
+  for (double t : nice_ticks(0.0, seconds, 12)) {
+    const int x = axis.px(t * 30.0);
     canvas.line(x, y, x, y + 4, kBlack);
     if (labels) canvas.text(x, y + 6, tick_label(t, 1.0), kBlack, 1, TextAlign::kCentre);
   }
 }
 
-void draw_heatmap(Canvas& canvas, const Panel& p, const LmaLimbAnalysis& a, float lo, float hi) {
-  // Each pixel shows the lowest deviation of the segments it covers: a dark boundary line
-  // must survive binning.
-  const double frames_per_px = 1.0 / p.px_per_frame;
-  for (int py = 0; py < p.side; ++py) {
-    const int a0 = static_cast<int>(py * frames_per_px);
-    const int a1 = std::max(a0, static_cast<int>((py + 1) * frames_per_px) - 1);
-    for (int qx = 0; qx < p.side; ++qx) {
-      const int b0 = static_cast<int>(qx * frames_per_px);
-      const int b1 = std::max(b0, static_cast<int>((qx + 1) * frames_per_px) - 1);
-      float best = std::numeric_limits<float>::infinity();
-      bool in_band = false;
-      for (int s = a0; s <= a1; ++s) {
-        for (int e = b0; e <= b1; ++e) {
-          if (!a.band.contains(s, e)) continue;
-          in_band = true;
-          const float v = a.band.at(s, e);
-          if (std::isfinite(v)) best = std::min(best, v);
-        }
-      }
-      Rgb c = kOffBand;
-      if (in_band) c = std::isfinite(best) ? colormap_viridis((best - lo) / (hi - lo)) : kNotEvaluated;
-      canvas.set(p.x0 + qx, p.y0 + py, c);
+// The valid band sheared to the time axis: x = segment start, y = segment length (20 frames at
+// the top, 100 at the bottom), colour = deviation. A whole motion [a, b] is a dark spot at
+// (a, b - a + 1); the truth spans are ringed in white so one sees whether the dark spots sit
+// on them, the limb's segments are marked with red crosses.
+void draw_band(Canvas& canvas, const TimeAxis& axis, int y0, const LmaLimbAnalysis& a, float lo, float hi,
+               const std::vector<TruthMark>& truth) {
+  const SegmentBand& band = a.band;
+  const int lengths = band.width();
+  const int frames = band.frames();
+  const int x1 = axis.px(frames) - 1;
+  canvas.fill_rect(axis.x0, y0, x1, y0 + lengths * kBandRowPx - 1, kOffBand);
+  // Evaluated candidates: the dense search fills the band; the pruned one leaves isolated
+  // points, drawn as blocks big enough to see.
+  const bool sparse = a.candidates.size() < static_cast<std::size_t>(frames) * static_cast<std::size_t>(lengths) / 4;
+  const int dot = sparse ? 2 : 0;
+  for (int first = 0; first < frames; ++first) {
+    for (int len = band.min_length(); len <= band.max_length(); ++len) {
+      const int last = first + len - 1;
+      if (!band.contains(first, last)) continue;
+      const float v = band.at(first, last);
+      if (!std::isfinite(v)) continue;
+      const int x = axis.px(first), y = y0 + (len - band.min_length()) * kBandRowPx;
+      const int w = std::max(1, axis.px(first + 1) - x);
+      canvas.fill_rect(x - dot, y - dot, x + w - 1 + dot, y + kBandRowPx - 1 + dot,
+                       colormap_viridis((v - lo) / (hi - lo)));
     }
   }
-  canvas.rect(p.x0 - 1, p.y0 - 1, p.x0 + p.side, p.y0 + p.side, kGrey);
+  for (const TruthMark& t : truth) {
+    const int len = t.end_frame30 - t.start_frame30 + 1;
+    if (len < band.min_length() || len > band.max_length()) continue;
+    const int x = axis.px(t.start_frame30), y = y0 + (len - band.min_length()) * kBandRowPx;
+    canvas.rect(x - 4, y - 4, x + 4, y + 4, kWhite);
+  }
+  for (const Segment& s : a.segments) {
+    const int len = s.end_frame30 - s.start_frame30 + 1;
+    const int x = axis.px(s.start_frame30), y = y0 + (len - band.min_length()) * kBandRowPx;
+    canvas.line(x - 3, y - 3, x + 3, y + 3, kMinimum);
+    canvas.line(x - 3, y + 3, x + 3, y - 3, kMinimum);
+  }
+  canvas.rect(axis.x0 - 1, y0 - 1, x1 + 1, y0 + lengths * kBandRowPx, kGrey);
+  // Length axis in seconds.
+  for (double t : nice_ticks(band.min_length() / 30.0, band.max_length() / 30.0, 4)) {
+    const int y = y0 + static_cast<int>(std::lround((t * 30.0 - band.min_length()) * kBandRowPx));
+    if (y < y0 || y > y0 + lengths * kBandRowPx) continue;
+    canvas.line(axis.x0 - 5, y, axis.x0 - 1, y, kBlack);
+    canvas.text(axis.x0 - 7, y - 3, tick_label(t, 0.5), kBlack, 1, TextAlign::kRight);
+  }
+  canvas.text(axis.x0 - 44, y0 + lengths * kBandRowPx / 2, "length (s)", kBlack, 1, TextAlign::kCentre, true);
 }
 
-// A score curve along the panel: horizontal (end score above the heatmap) or vertical
-// (start score to its right). Minima are red ticks across the curve strip.
-void draw_curve(Canvas& canvas, const Panel& p, const std::vector<float>& score,
-                const std::vector<int>& minima, bool horizontal) {
+// The start score (row means) and end score (column means) after smoothing, on the time axis,
+// with their kept minima as ticks below the strip: low = a boundary.
+void draw_scores(Canvas& canvas, const TimeAxis& axis, int y0, int frames, const LmaLimbAnalysis& a) {
+  const int x1 = axis.px(frames) - 1;
+  canvas.rect(axis.x0 - 1, y0 - 1, x1 + 1, y0 + kCurvePx, kLightGrey);
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (float v : score) {
-    if (std::isfinite(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  const int strip_x0 = horizontal ? p.x0 : p.x0 + p.side + kGapPx;
-  const int strip_y0 = horizontal ? p.y0 - kGapPx - kCurvePx : p.y0;
-  if (horizontal) {
-    canvas.rect(strip_x0 - 1, strip_y0 - 1, strip_x0 + p.side, strip_y0 + kCurvePx, kLightGrey);
-  } else {
-    canvas.rect(strip_x0 - 1, strip_y0 - 1, strip_x0 + kCurvePx, strip_y0 + p.side, kLightGrey);
-  }
-  for (int m : minima) {
-    const int along = p.px(m);
-    if (horizontal) {
-      canvas.line(strip_x0 + along, strip_y0, strip_x0 + along, strip_y0 + kCurvePx - 1, kMinimum);
-      canvas.dashed_line(p.x0 + along, p.y0, p.x0 + along, p.y0 + p.side - 1, Rgb{255, 255, 255}, 4);
-    } else {
-      canvas.line(strip_x0, strip_y0 + along, strip_x0 + kCurvePx - 1, strip_y0 + along, kMinimum);
-      canvas.dashed_line(p.x0, p.y0 + along, p.x0 + p.side - 1, p.y0 + along, Rgb{255, 255, 255}, 4);
-    }
-  }
-  if (!(hi > lo)) return;
-  double prev_along = -1, prev_value = 0;
-  for (std::size_t f = 0; f < score.size(); ++f) {
-    if (!std::isfinite(score[f])) continue;
-    const double along = p.px(static_cast<int>(f));
-    // Low deviation (a boundary) is drawn towards the heatmap, like a trough pointing at it.
-    const double value = (score[f] - lo) / (hi - lo) * (kCurvePx - 4) + 2;
-    if (prev_along >= 0) {
-      if (horizontal) {
-        canvas.line(strip_x0 + prev_along, strip_y0 + kCurvePx - prev_value, strip_x0 + along,
-                    strip_y0 + kCurvePx - value, kBlack);
-      } else {
-        canvas.line(strip_x0 + prev_value, strip_y0 + prev_along, strip_x0 + value, strip_y0 + along, kBlack);
+  for (const std::vector<float>* score : {&a.start_smooth, &a.end_smooth}) {
+    for (float v : *score) {
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
       }
     }
-    prev_along = along;
-    prev_value = value;
   }
+  const Rgb start_colour = plot_palette(0), end_colour = plot_palette(1);
+  auto curve = [&](const std::vector<float>& score, const std::vector<int>& minima, Rgb c, int tick_row) {
+    for (int m : minima) {
+      const int x = axis.px(m);
+      canvas.fill_rect(x, y0 + kCurvePx + 2 + tick_row * 6, x + 1, y0 + kCurvePx + 6 + tick_row * 6, c);
+    }
+    if (!(hi > lo)) return;
+    double prev_x = -1, prev_y = 0;
+    // The pruned search scores only its candidate frames: join them across the gaps.
+    for (std::size_t f = 0; f < score.size(); ++f) {
+      if (!std::isfinite(score[f])) continue;
+      const double x = axis.px(static_cast<double>(f));
+      const double y = y0 + 2 + (1.0 - (score[f] - lo) / (hi - lo)) * (kCurvePx - 4);
+      if (prev_x >= 0) canvas.line(prev_x, prev_y, x, y, c);
+      prev_x = x;
+      prev_y = y;
+    }
+  };
+  curve(a.start_smooth, a.start_minima, start_colour, 0);
+  curve(a.end_smooth, a.end_minima, end_colour, 1);
+  canvas.text(x1 - 4, y0 + 4, "start score", start_colour, 1, TextAlign::kRight);
+  canvas.text(x1 - 4, y0 + 14, "end score", end_colour, 1, TextAlign::kRight);
 }
 
-void draw_spans(Canvas& canvas, int x0, int span_px, int frames, int y, const std::vector<Segment>& segments,
+void draw_spans(Canvas& canvas, const TimeAxis& axis, int frames, int y, const std::vector<Segment>& segments,
                 Rgb color, const std::string& label) {
-  canvas.text(x0 - 6, y + 6, label, kBlack, 1, TextAlign::kRight);
-  canvas.fill_rect(x0, y + kRowPx / 2, x0 + span_px - 1, y + kRowPx / 2, kLightGrey);
+  canvas.text(axis.x0 - 6, y + 6, label, kBlack, 1, TextAlign::kRight);
+  canvas.fill_rect(axis.x0, y + kRowPx / 2, axis.px(frames) - 1, y + kRowPx / 2, kLightGrey);
   for (const Segment& s : segments) {
-    const int a = x0 + static_cast<int>(static_cast<double>(s.start_frame30) / frames * span_px);
-    const int b = x0 + static_cast<int>(static_cast<double>(s.end_frame30) / frames * span_px);
+    const int a = axis.px(s.start_frame30);
+    const int b = axis.px(s.end_frame30 + 1) - 1;
     // Confidence shades the bar: pale = unsure.
     const double w = 0.35 + 0.65 * std::clamp(s.confidence, 0.0, 1.0);
     const Rgb c{static_cast<std::uint8_t>(255 - (255 - color.r) * w),
@@ -147,19 +159,40 @@ void draw_spans(Canvas& canvas, int x0, int span_px, int frames, int y, const st
   }
 }
 
+// Truth spans on two alternating rows (hand-made spans often overlap), labelled when the bar
+// is wide enough for the label.
+void draw_truth(Canvas& canvas, const TimeAxis& axis, int frames, int y, const std::vector<TruthMark>& truth) {
+  canvas.text(axis.x0 - 6, y + kRowPx - 2, "truth", kBlack, 1, TextAlign::kRight);
+  canvas.fill_rect(axis.x0, y + kRowPx, axis.px(frames) - 1, y + kRowPx, kLightGrey);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const TruthMark& t = truth[i];
+    const int row_y = y + static_cast<int>(i % 2) * kRowPx;
+    const int a = axis.px(t.start_frame30), b = std::max(a + 1, axis.px(t.end_frame30 + 1) - 1);
+    canvas.fill_rect(a, row_y + 3, b, row_y + kRowPx - 4, Rgb{90, 90, 90});
+    canvas.rect(a, row_y + 3, b, row_y + kRowPx - 4, kTruth);
+    if (!t.label.empty() && Canvas::text_width(t.label) + 4 < b - a) {
+      canvas.text(a + 3, row_y + 7, t.label, kWhite);
+    }
+  }
+}
+
 }  // namespace
 
 void write_segmentation_png(const std::string& path, const SegmentationPicture& picture) {
   if (picture.limbs.empty()) throw InputError::in_file(path, "no limb analysis to draw");
   const int frames = picture.limbs.front()->band.frames();
-  const int side = std::min(frames, std::max(120, picture.max_panel_px));
-  const double px_per_frame = static_cast<double>(side) / frames;
-  const int panel_w = kMargin + side + kGapPx + kCurvePx + 24;
+  // Long takes are squeezed to the width limit; short ones get up to 4 px per 30 Hz frame.
+  const int plot_w = std::clamp(frames * 4, 600, std::max(600, picture.max_width_px - kMargin - 130));
+  TimeAxis axis;
+  axis.x0 = 10 + kMargin + 60;
+  axis.px_per_frame = static_cast<double>(plot_w) / frames;
+  const int width = axis.x0 + plot_w + 30;
   const int n_limbs = static_cast<int>(picture.limbs.size());
-  const int rows = n_limbs + 1 + (picture.truth.empty() ? 0 : 1);
-  const int width = std::max(panel_w * n_limbs + 20, 640);
-  const int top = 30 + 16 + kCurvePx + kGapPx;
-  const int timeline_y = top + side + 34;
+  const int band_px = picture.limbs.front()->band.width() * kBandRowPx;
+  const int limb_px = 18 + band_px + kGapPx + kCurvePx + 20;
+  const int rows = n_limbs + 1 + (picture.truth.empty() ? 0 : 2);
+  const int top = 48;
+  const int timeline_y = top + n_limbs * limb_px + 10;
   const int height = timeline_y + rows * kRowPx + 40;
   Canvas canvas(width, height);
   canvas.text(10, 8, picture.title, kBlack, 2);
@@ -173,60 +206,37 @@ void write_segmentation_png(const std::string& path, const SegmentationPicture& 
 
   for (int k = 0; k < n_limbs; ++k) {
     const LmaLimbAnalysis& a = *picture.limbs[static_cast<std::size_t>(k)];
-    Panel p;
-    p.x0 = 10 + k * panel_w + kMargin;
-    p.y0 = top;
-    p.side = side;
-    p.frames = frames;
-    p.px_per_frame = px_per_frame;
-    canvas.text(p.x0, 30, std::string(limb_name(a.limb)) + ": end score (column means)", kBlack);
-    draw_heatmap(canvas, p, a, lo, hi);
-    draw_curve(canvas, p, a.end_smooth, a.end_minima, true);
-    draw_curve(canvas, p, a.start_smooth, a.start_minima, false);
-    canvas.text(p.x0 + side + kGapPx + kCurvePx + 4, p.y0 + side / 2, "start score (row means)", kBlack, 1,
-                TextAlign::kCentre, true);
-    draw_time_ticks_x(canvas, p.x0, side, p.y0 + side + 1, frames, true);
-    canvas.text(p.x0 + side / 2, p.y0 + side + 18, "segment end (s)", kBlack, 1, TextAlign::kCentre);
-    for (double t : nice_ticks(0.0, frames / 30.0, 8)) {
-      const int y = p.y0 + static_cast<int>(std::lround(t * 30.0 * px_per_frame));
-      canvas.line(p.x0 - 5, y, p.x0 - 1, y, kBlack);
-      canvas.text(p.x0 - 7, y - 3, tick_label(t, 1.0), kBlack, 1, TextAlign::kRight);
-    }
-    canvas.text(p.x0 - 40, p.y0 + side / 2, "segment start (s)", kBlack, 1, TextAlign::kCentre, true);
+    const int y = top + k * limb_px;
+    canvas.text(axis.x0, y, std::string(limb_name(a.limb)) +
+                                ": deviation D(start, length) over the valid band (white squares: truth spans, "
+                                "red crosses: this limb's segments)",
+                kBlack);
+    draw_band(canvas, axis, y + 14, a, lo, hi, picture.truth);
+    draw_scores(canvas, axis, y + 14 + band_px + kGapPx, frames, a);
   }
 
   // Colour legend: low deviation (agreement) is dark.
-  const int legend_x = width - 230, legend_y = 12;
+  const int legend_x = width - 240, legend_y = 12;
   for (int i = 0; i < 150; ++i) canvas.fill_rect(legend_x + i, legend_y, legend_x + i, legend_y + 10, colormap_viridis(i / 149.0));
   canvas.text(legend_x, legend_y + 13, tick_label(lo, (hi - lo) / 4), kBlack);
   canvas.text(legend_x + 150, legend_y + 13, tick_label(hi, (hi - lo) / 4), kBlack, 1, TextAlign::kRight);
   canvas.text(legend_x + 156, legend_y + 2, "deviation", kBlack);
 
   // Timeline: every limb, the merged result, the truth.
-  const int x0 = 10 + kMargin + 60;
-  const int span_px = width - x0 - 20;
   int y = timeline_y;
   for (int k = 0; k < n_limbs; ++k) {
     const LmaLimbAnalysis& a = *picture.limbs[static_cast<std::size_t>(k)];
-    draw_spans(canvas, x0, span_px, frames, y, a.segments, plot_palette(k), limb_name(a.limb));
+    draw_spans(canvas, axis, frames, y, a.segments, plot_palette(k + 2), limb_name(a.limb));
     y += kRowPx;
   }
-  draw_spans(canvas, x0, span_px, frames, y, picture.merged, Rgb{30, 30, 30}, "merged");
+  draw_spans(canvas, axis, frames, y, picture.merged, Rgb{30, 30, 30}, "merged");
   y += kRowPx;
   if (!picture.truth.empty()) {
-    std::vector<Segment> truth;
-    for (const TruthMark& t : picture.truth) {
-      Segment s;
-      s.start_frame30 = t.start_frame30;
-      s.end_frame30 = t.end_frame30;
-      s.confidence = 1.0;
-      truth.push_back(s);
-    }
-    draw_spans(canvas, x0, span_px, frames, y, truth, kTruth, "truth");
-    y += kRowPx;
+    draw_truth(canvas, axis, frames, y, picture.truth);
+    y += 2 * kRowPx;
   }
-  draw_time_ticks_x(canvas, x0, span_px, y + 2, frames, true);
-  canvas.text(x0 + span_px / 2, y + 18, "time (s)", kBlack, 1, TextAlign::kCentre);
+  draw_time_ticks(canvas, axis, frames, y + 2, true);
+  canvas.text(axis.x0 + plot_w / 2, y + 18, "time (s)", kBlack, 1, TextAlign::kCentre);
   canvas.write_png(path);
 }
 

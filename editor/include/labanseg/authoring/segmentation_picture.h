@@ -1,7 +1,9 @@
 // The picture an animator looks at to judge a segmentation (paper Fig. 5-6): per limb the
-// deviation heatmap D(start, end) over the valid band (dark = the classifiers agree), the end
-// score (column means) above it and the start score (row means) to its right with the kept
-// minima, then the segments of every limb, the merged result and the truth on one time axis.
+// deviation heatmap over the valid band (dark = the classifiers agree), the start score (row
+// means) and end score (column means) with their kept minima, then the segments of every limb,
+// the merged result and the truth. Everything shares one time axis: the band is drawn sheared,
+// x = segment start, y = segment length (the paper's D(a, b) square with the empty triangles
+// cut away), so that on a long take the band stays readable and lines up with the timeline.
 #pragma once
 
 #include <string>
@@ -21,7 +23,7 @@ struct SegmentationPicture {
   std::vector<const LmaLimbAnalysis*> limbs;  // one heatmap panel each (at least one)
   std::vector<Segment> merged;                // the final segments
   std::vector<TruthMark> truth;               // optional
-  int max_panel_px = 760;                     // a panel's heatmap side; long takes are binned
+  int max_width_px = 1900;                    // picture width limit; long takes are squeezed
 };
 
 // Writes the picture as a PNG; throws InputError when it cannot be written or has no limb.
