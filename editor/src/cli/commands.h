@@ -19,5 +19,6 @@ int run_effort(int argc, char** argv);
 // corpus is missing. `labanseg bench --only effort_train` prints it (minutes: never by default).
 double bench_effort_training(const std::string& data_dir);
 int run_export(int argc, char** argv);
+int run_chain(int argc, char** argv);
 
 }  // namespace labanseg::cli

@@ -1,8 +1,9 @@
 // `labanseg eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...]
-//  [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--json] [--chart FILE.png]`:
-//  every method side by side
+//  [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--json] [--chart FILE.png]
+//  [--downstream]`: every method side by side
 // in the layout of the paper's Table 3, behaviour-level boundary recall/precision and the
-// pair-AUC diagnostic (DESIGN.md "Evaluation").
+// pair-AUC diagnostic (DESIGN.md "Evaluation"); with --downstream also the paper's Table 4
+// (eval_downstream.h).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "eval_downstream.h"
 #include "eval_inputs.h"
 #include "labanseg/authoring/params_file.h"
 #include "labanseg/authoring/score_chart.h"
@@ -172,8 +174,12 @@ nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>
 
 int run_eval(int argc, char** argv) {
   ListArgs lists(argc, argv, 2, {"--truth", "--behaviours", "--params"});
-  const Args args(lists.argc(), lists.argv(), 1, {"--json"});
-  args.allow_only({"--json", "--method", "--tolerance", "--chart", "--model", "--threads"});
+  const Args args(lists.argc(), lists.argv(), 1, {"--json", "--downstream", "--list-features"});
+  if (args.flag("--list-features")) {  // the downstream classifier's inputs, as a markdown table
+    print_relational_feature_table();
+    return 0;
+  }
+  args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads"});
   const double tolerance = tolerance_option(args);
 
   // Parameter files first: they are small, and a bad one should fail before takes load.
@@ -210,10 +216,19 @@ int run_eval(int argc, char** argv) {
     for (const Run& r : runs) bars.push_back({r.ev.method, r.ev.counts.similarity()});
     write_score_chart_png(args.value("--chart"), "Similarity score to manual segmentation", bars);
   }
+  DownstreamReport downstream;
+  if (args.flag("--downstream")) {
+    std::vector<MethodParams> params;
+    for (const Run& r : runs) params.push_back(r.ev.params);
+    downstream = run_downstream(takes, methods, params, context);
+  }
   if (args.flag("--json")) {
-    std::printf("%s\n", to_json(runs, takes, tolerance).dump(2).c_str());
+    nlohmann::json j = to_json(runs, takes, tolerance);
+    if (args.flag("--downstream")) j["downstream"] = downstream_json(downstream, takes);
+    std::printf("%s\n", j.dump(2).c_str());
   } else {
     print_table(runs, takes, tolerance);
+    if (args.flag("--downstream")) print_downstream(downstream, takes);
     if (args.has("--chart")) std::printf("\nchart     %s\n", args.value("--chart").c_str());
   }
   return 0;
