@@ -170,6 +170,30 @@ float ensemble_deviation(Span<const float> outputs, int shift_count, Span<float>
   return static_cast<float>(deviation / shift_count);
 }
 
+namespace {
+int argmax3(const float* x) {
+  int best = 0;
+  if (x[1] > x[best]) best = 1;
+  if (x[2] > x[best]) best = 2;
+  return best;
+}
+}  // namespace
+
+float ensemble_label_agreement(Span<const float> outputs, int shift_count, Span<const float> mean12) {
+  if (shift_count < 1 || mean12.size() != kEffortOutputCount ||
+      outputs.size() < static_cast<std::size_t>(shift_count) * kEffortOutputCount) {
+    return 0.f;
+  }
+  int agree = 0;
+  for (int f = 0; f < kEffortFactorCount; ++f) {
+    const int label = argmax3(mean12.data() + f * kEffortElementCount);
+    for (int k = 0; k < shift_count; ++k) {
+      agree += argmax3(outputs.data() + k * kEffortOutputCount + f * kEffortElementCount) == label ? 1 : 0;
+    }
+  }
+  return static_cast<float>(agree) / static_cast<float>(shift_count * kEffortFactorCount);
+}
+
 Status candidate_standardizer(const EffortModel& model, const FeatureBank& bank,
                               Span<const CandidateSpan> candidates, EffortStandardizer& out) {
   if (model.empty() || candidates.empty()) return Status::kInvalidArgument;
@@ -193,6 +217,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   out.deviation.assign(n, 0.f);
   out.mean_outputs.assign(n * kEffortOutputCount, 0.f);
   out.unshifted.assign(n * kEffortOutputCount, 0.f);
+  out.label_agreement.assign(n, 0.f);
   if (n == 0) return Status::kOk;
 
   // Standardisation first, so every range's features are standardised once.
@@ -245,6 +270,9 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
         const std::size_t g = c0 + static_cast<std::size_t>(c);
         out.deviation[g] = ensemble_deviation(Span<const float>(x, per_candidate), shifts,
                                               Span<float>(&out.mean_outputs[g * kEffortOutputCount], kEffortOutputCount));
+        out.label_agreement[g] = ensemble_label_agreement(
+            Span<const float>(x, per_candidate), shifts,
+            Span<const float>(&out.mean_outputs[g * kEffortOutputCount], kEffortOutputCount));
         std::copy(x + model.unshifted_index() * kEffortOutputCount,
                   x + (model.unshifted_index() + 1) * kEffortOutputCount, &out.unshifted[g * kEffortOutputCount]);
       }

@@ -48,6 +48,40 @@ std::vector<CandidateSpan> pruned_candidates(const SegmentBand& band, const std:
   return out;
 }
 
+// The ensemble's mean Effort of the windows before and after every boundary frame, standardised
+// over those windows (the take's test-time statistics of short windows).
+void boundary_effort(const EffortModel& model, const FeatureBank& bank, int n, const LmaOptions& options,
+                     LmaLimbAnalysis& a) {
+  const int w = options.effort_window_frames;
+  const std::size_t m = a.candidate_frames.size();
+  a.boundary_before.assign(m * kEffortOutputCount, std::nanf(""));
+  a.boundary_after.assign(m * kEffortOutputCount, std::nanf(""));
+  std::vector<CandidateSpan> windows;
+  std::vector<std::pair<std::size_t, bool>> slot;  // (boundary, after?)
+  // Every shifted range of a window must keep >= 2 frames (ranges_fit of the ensemble).
+  const int shortest = std::max(2 * model.max_shift() + 2, (w + 1) / 2);
+  for (std::size_t k = 0; k < m; ++k) {
+    const int f = a.candidate_frames[k];
+    const int b0 = std::max(0, f - w), b1 = f - 1;
+    if (b1 - b0 + 1 >= shortest) windows.push_back({b0, b1}), slot.push_back({k, false});
+    const int a0 = f + 1, a1 = std::min(n - 1, f + w);
+    if (a1 - a0 + 1 >= shortest) windows.push_back({a0, a1}), slot.push_back({k, true});
+  }
+  if (windows.size() < 2) return;
+  EnsembleOptions eo;
+  eo.standardization = options.standardization;
+  eo.threads = options.threads;
+  EnsembleResult r;
+  const Status s = evaluate_shift_ensemble(model, bank, Span<const CandidateSpan>(windows.data(), windows.size()),
+                                           eo, r);
+  if (s != Status::kOk) throw InputError(std::string("shift ensemble (boundary windows): ") + status_message(s));
+  for (std::size_t q = 0; q < windows.size(); ++q) {
+    std::vector<float>& dst = slot[q].second ? a.boundary_after : a.boundary_before;
+    std::copy(&r.mean_outputs[q * kEffortOutputCount], &r.mean_outputs[(q + 1) * kEffortOutputCount],
+              &dst[slot[q].first * kEffortOutputCount]);
+  }
+}
+
 }  // namespace
 
 double deviation_confidence(const std::vector<float>& sorted, float d) {
@@ -87,6 +121,9 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
   const Status s = evaluate_shift_ensemble(
       model, bank, Span<const CandidateSpan>(a.candidates.data(), a.candidates.size()), ensemble, a.ensemble);
   if (s != Status::kOk) throw InputError(std::string("shift ensemble: ") + status_message(s));
+  if (options.search == SearchMode::kPruned && options.effort_window_frames > 0) {
+    boundary_effort(model, bank, n, options, a);
+  }
   for (std::size_t c = 0; c < a.candidates.size(); ++c) {
     a.band.set(a.candidates[c].first, a.candidates[c].last, a.ensemble.deviation[c]);
   }

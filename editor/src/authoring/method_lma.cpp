@@ -1,8 +1,13 @@
 // The LMA methods: PerLimbMethods whose per-limb work is analyse_limb_lma().
+#include <algorithm>
 #include <memory>
+#include <mutex>
 
 #include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/interval_decoder.h"
 #include "labanseg/authoring/lma_segmenter.h"
+#include "labanseg/authoring/pair_score.h"
+#include "labanseg/authoring/segment_merge.h"
 #include "lma_methods.h"
 #include "per_limb_method.h"
 
@@ -59,6 +64,302 @@ class LmaMethod : public PerLimbMethod {
   std::string name_, description_;
 };
 
+
+// `lma`: the paper's pruned search and shift ensemble per limb, scored by the pair score
+// (pair_score.h) instead of the raw deviation, decoded globally over all limbs (interval
+// scheduling) or, for the ablation, by the paper's row/column minima over the score band.
+class ScoredLmaMethod : public SegmentationMethod {
+ public:
+  std::string name() const override { return "lma"; }
+  std::string description() const override {
+    return "labanseg default: the paper's shift ensemble and pruned search over arms and legs, a "
+           "pair score of speed-minimum depth and Effort change points, global interval decoder "
+           "(docs/quality.md)";
+  }
+
+  std::vector<ParamSpec> params() const override {
+    std::vector<ParamSpec> specs;
+    ParamSpec search{"dense", 0.0, 0.0, 1.0, 1.0, "0|1",
+                     "0 = pruned search over end-effector speed minima [4.2], 1 = every segment 20-100 frames"};
+    search.tuned = false;
+    specs.push_back(search);
+    specs.push_back({"pruned_speed_threshold", 1.5, 0.1, 10.0, 0.5, "body units/s",
+                     "pruned search: speed minima of the end effector below this are candidate boundaries"});
+    for (int t = 0; t < kPairTermCount; ++t) {
+      const PairTerm term = static_cast<PairTerm>(t);
+      ParamSpec w{std::string("w_") + pair_term_name(term), default_weight(term), -4.0, 4.0, 0.5,
+                  "weight of a z-score", std::string("pair score: weight of the ") + pair_term_name(term) +
+                                             " term (pair_score.h); 0 = off"};
+      w.tuned = false;
+      specs.push_back(w);
+    }
+    ParamSpec window{"effort_window_frames", 20.0, 0.0, 60.0, 5.0, "frames at 30 Hz",
+                     "Effort windows before/after each candidate boundary (effort_change, effort_contrast); 0 = off"};
+    window.tuned = false;
+    specs.push_back(window);
+    ParamSpec decoder{"decoder", 1.0, 0.0, 1.0, 1.0, "0|1",
+                      "0 = the paper's row/column minima over the score band, per limb, limbs merged; "
+                      "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"};
+    decoder.tuned = false;
+    specs.push_back(decoder);
+    specs.push_back({"select_threshold", 0.0, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
+                     "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
+    specs.push_back({"sigma_frames", 2.0, 0.0, 15.0, 1.0, "frames at 30 Hz",
+                     "decoder 0: Gaussian smoothing of the start/end scores"});
+    specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
+                     "decoder 0: keep a score minimum only when the score rises by more than this after it"});
+    ParamSpec limbs{"limbs", 4.0, 2.0, 4.0, 2.0, "limbs",
+                    "2 = both arms (the paper's adjustment), 4 = arms and legs (whole body)"};
+    limbs.tuned = false;
+    specs.push_back(limbs);
+    ParamSpec arm{"arm", 0.0, 0.0, 2.0, 1.0, "0|1|2", "0 = both arms, 1 = right arm only, 2 = left arm only"};
+    arm.tuned = false;
+    specs.push_back(arm);
+    specs.push_back({"merge_threshold_s", 0.3, 0.0, 1.5, 0.1, "s",
+                     "decoder 0: segments of two limbs whose both boundaries are this close become their average"});
+    return specs;
+  }
+
+  std::vector<Segment> segment(const SegmentationInput& input, const MethodParams& params) const override {
+    return decode(score_limbs(input, params), params, nullptr);
+  }
+
+  std::vector<ScoredPair> candidate_pairs(const SegmentationInput& input,
+                                          const MethodParams& params) const override {
+    std::vector<ScoredPair> pairs;
+    for (const LimbScore& l : score_limbs(input, params)) {
+      for (std::size_t c = 0; c < l.analysis.candidates.size(); ++c) {
+        pairs.push_back(ScoredPair{l.analysis.candidates[c].first, l.analysis.candidates[c].last, l.score[c]});
+      }
+    }
+    return pairs;
+  }
+
+  std::vector<LmaLimbAnalysis> picture(const SegmentationInput& input, const MethodParams& params,
+                                       std::vector<Segment>* segments) const {
+    std::vector<LimbScore> limbs = score_limbs(input, params);
+    std::vector<std::vector<Segment>> per_limb;
+    const std::vector<Segment> merged = decode(limbs, params, &per_limb);
+    if (segments != nullptr) *segments = merged;
+    std::vector<LmaLimbAnalysis> out;
+    for (std::size_t k = 0; k < limbs.size(); ++k) {
+      LmaLimbAnalysis a = std::move(limbs[k].analysis);
+      const int n = a.band.frames();
+      // Dark = likely: the band holds -score, rescaled to [0, 1] over the candidates.
+      double lo = 0.0, hi = 1.0;
+      if (!limbs[k].score.empty()) {
+        lo = *std::min_element(limbs[k].score.begin(), limbs[k].score.end());
+        hi = *std::max_element(limbs[k].score.begin(), limbs[k].score.end());
+      }
+      const double span = hi > lo ? hi - lo : 1.0;
+      for (std::size_t c = 0; c < a.candidates.size(); ++c) {
+        a.band.set(a.candidates[c].first, a.candidates[c].last, static_cast<float>((hi - limbs[k].score[c]) / span));
+      }
+      const std::size_t frames_n = static_cast<std::size_t>(n);
+      a.start_score.assign(frames_n, 0.f);
+      a.end_score.assign(frames_n, 0.f);
+      a.start_smooth.assign(frames_n, 0.f);
+      a.end_smooth.assign(frames_n, 0.f);
+      start_end_scores(a.band, Span<float>(a.start_score), Span<float>(a.end_score));
+      const float sigma = static_cast<float>(param(params, "sigma_frames"));
+      gaussian_smooth(Span<const float>(a.start_score), sigma, Span<float>(a.start_smooth));
+      gaussian_smooth(Span<const float>(a.end_score), sigma, Span<float>(a.end_smooth));
+      a.segments = per_limb[k];
+      a.start_minima.clear();
+      a.end_minima.clear();
+      for (const Segment& s : a.segments) {
+        a.start_minima.push_back(s.start_frame30);
+        a.end_minima.push_back(s.end_frame30);
+      }
+      out.push_back(std::move(a));
+    }
+    return out;
+  }
+
+ private:
+  struct LimbScore {
+    Limb limb = Limb::kRightArm;
+    LmaLimbAnalysis analysis;
+    std::vector<double> score;  // one per analysis.candidates
+    std::vector<float> sorted_score;
+  };
+
+  static double default_weight(PairTerm term) {
+    switch (term) {
+      // Chosen by pair AUC on dev truth (docs/quality.md): the terms that raised it.
+      case PairTerm::kDepth: return 1.0;
+      case PairTerm::kEffortContrast: return 1.0;
+      case PairTerm::kPosture: return 0.5;
+      default: return 0.0;
+    }
+  }
+
+  // What a limb's score depends on besides the weights; the ensemble run behind it is the
+  // cost, so it is kept for the last few limbs seen (the tuner re-segments the same takes with
+  // other decoder parameters many times).
+  struct CacheKey {
+    const BodyTracks* tracks = nullptr;
+    const EffortModel* model = nullptr;
+    std::size_t frames = 0;
+    double fingerprint = 0.0;  // guards against a new take at a reused address
+    Limb limb = Limb::kRightArm;
+    double speed_threshold = 0.0, dense = 0.0;
+    int window = 0;
+    bool operator==(const CacheKey& o) const {
+      return tracks == o.tracks && model == o.model && frames == o.frames && fingerprint == o.fingerprint &&
+             limb == o.limb && speed_threshold == o.speed_threshold && dense == o.dense && window == o.window;
+    }
+  };
+  struct CacheEntry {
+    CacheKey key;
+    std::shared_ptr<const LmaLimbAnalysis> analysis;
+    std::shared_ptr<const PairTerms> terms;
+  };
+  static constexpr std::size_t kCacheEntries = 16;
+
+  static double fingerprint(const std::vector<LimbFrame>& frames) {
+    double f = 0.0;
+    for (std::size_t i = 0; i < frames.size(); i += 97) {
+      f += double(frames[i].distal.x) * 1.3 + double(frames[i].distal.y) * 0.7 + double(frames[i].middle.z);
+    }
+    return f;
+  }
+
+  std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {
+    if (input.effort_model == nullptr) throw InputError("method lma needs an Effort model (--model FILE)");
+    const BodyTracks& tracks = require_tracks(input, name());
+    PairWeights weights{};
+    for (int t = 0; t < kPairTermCount; ++t) {
+      weights[static_cast<std::size_t>(t)] =
+          param(params, std::string("w_") + pair_term_name(static_cast<PairTerm>(t)));
+    }
+    const bool effort_windows =
+        weights[static_cast<std::size_t>(PairTerm::kEffortChange)] != 0.0 ||
+        weights[static_cast<std::size_t>(PairTerm::kEffortContrast)] != 0.0;
+    LmaOptions options = lma_options(params, input.threads);
+    options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
+    std::vector<LimbScore> out;
+    PairTerms all_terms;
+    for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
+      const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
+      const CacheKey key{&tracks, input.effort_model, frames.size(), fingerprint(frames), limb,
+                         options.pruned_speed_threshold, param(params, "dense"), options.effort_window_frames};
+      CacheEntry entry;
+      {
+        std::lock_guard<std::mutex> lock(cache_mutex_);
+        for (const CacheEntry& e : cache_) {
+          if (e.key == key) entry = e;
+        }
+      }
+      if (!entry.analysis) {
+        auto analysis = std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, options));
+        const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
+        PairTermInput in;
+        in.speed = &speed;
+        in.frames = &frames;
+        in.candidates = &analysis->candidates;
+        in.ensemble = &analysis->ensemble;
+        if (!analysis->boundary_before.empty()) {
+          in.boundary_effort = BoundaryEffort{&analysis->candidate_frames, &analysis->boundary_before,
+                                              &analysis->boundary_after};
+        }
+        entry.key = key;
+        entry.terms = std::make_shared<const PairTerms>(compute_pair_terms(in));
+        entry.analysis = std::move(analysis);
+        std::lock_guard<std::mutex> lock(cache_mutex_);
+        cache_.push_back(entry);
+        if (cache_.size() > kCacheEntries) cache_.erase(cache_.begin());
+      }
+      LimbScore l;
+      l.limb = limb;
+      l.analysis = *entry.analysis;
+      for (std::size_t t = 0; t < all_terms.size(); ++t) {
+        all_terms[t].insert(all_terms[t].end(), (*entry.terms)[t].begin(), (*entry.terms)[t].end());
+      }
+      out.push_back(std::move(l));
+    }
+    // z-scores over every limb's candidates together, so that a limb that hardly moves (a leg
+    // during arm gestures) does not get its own best candidates inflated to the arms' level.
+    const std::vector<double> score = combine_pair_terms(all_terms, weights);
+    std::size_t offset = 0;
+    for (LimbScore& l : out) {
+      const std::size_t n = l.analysis.candidates.size();
+      l.score.assign(score.begin() + static_cast<std::ptrdiff_t>(offset),
+                     score.begin() + static_cast<std::ptrdiff_t>(offset + n));
+      offset += n;
+      l.sorted_score.assign(l.score.begin(), l.score.end());
+      std::sort(l.sorted_score.begin(), l.sorted_score.end());
+    }
+    return out;
+  }
+
+  mutable std::mutex cache_mutex_;
+  mutable std::vector<CacheEntry> cache_;
+
+  // A segment for candidate c of limb l: its Effort and the share of the limb's candidates it
+  // outscores as confidence.
+  static Segment make_segment(const LimbScore& l, std::size_t c) {
+    Segment seg;
+    seg.start_frame30 = l.analysis.candidates[c].first;
+    seg.end_frame30 = l.analysis.candidates[c].last;
+    seg.limb = limb_name(l.limb);
+    const auto below = std::lower_bound(l.sorted_score.begin(), l.sorted_score.end(), static_cast<float>(l.score[c]));
+    seg.confidence = l.sorted_score.empty()
+                         ? 0.0
+                         : static_cast<double>(below - l.sorted_score.begin()) / static_cast<double>(l.sorted_score.size());
+    seg.has_effort = true;
+    std::copy(&l.analysis.ensemble.mean_outputs[c * kEffortOutputCount],
+              &l.analysis.ensemble.mean_outputs[(c + 1) * kEffortOutputCount], seg.effort.begin());
+    return seg;
+  }
+
+  std::vector<Segment> decode(const std::vector<LimbScore>& limbs, const MethodParams& params,
+                              std::vector<std::vector<Segment>>* per_limb_out) const {
+    std::vector<std::vector<Segment>> per_limb(limbs.size());
+    std::vector<Segment> out;
+    if (param(params, "decoder") >= 0.5) {
+      const double threshold = param(params, "select_threshold");
+      std::vector<WeightedInterval> intervals;
+      std::vector<std::pair<std::size_t, std::size_t>> source;  // (limb, candidate)
+      for (std::size_t k = 0; k < limbs.size(); ++k) {
+        for (std::size_t c = 0; c < limbs[k].score.size(); ++c) {
+          intervals.push_back({limbs[k].analysis.candidates[c].first, limbs[k].analysis.candidates[c].last,
+                               limbs[k].score[c] - threshold});
+          source.push_back({k, c});
+        }
+      }
+      for (int i : best_interval_set(intervals)) {
+        const auto [k, c] = source[static_cast<std::size_t>(i)];
+        out.push_back(make_segment(limbs[k], c));
+        per_limb[k].push_back(out.back());
+      }
+    } else {
+      BoundaryParams bp;
+      bp.sigma_frames = static_cast<float>(param(params, "sigma_frames"));
+      bp.rise_threshold = static_cast<float>(param(params, "rise_threshold"));
+      for (std::size_t k = 0; k < limbs.size(); ++k) {
+        const LimbScore& l = limbs[k];
+        SegmentBand band(l.analysis.band.frames());
+        for (std::size_t c = 0; c < l.score.size(); ++c) {
+          band.set(l.analysis.candidates[c].first, l.analysis.candidates[c].last, static_cast<float>(-l.score[c]));
+        }
+        for (const FrameSpan& span : detect_segments(band, bp)) {
+          const auto it = std::find_if(l.analysis.candidates.begin(), l.analysis.candidates.end(),
+                                       [&](const CandidateSpan& c) { return c.first == span.first && c.last == span.last; });
+          if (it == l.analysis.candidates.end()) continue;
+          per_limb[k].push_back(make_segment(l, static_cast<std::size_t>(it - l.analysis.candidates.begin())));
+        }
+      }
+      out = merge_limb_segments(per_limb, param(params, "merge_threshold_s"), 30.0);
+    }
+    std::sort(out.begin(), out.end(), [](const Segment& a, const Segment& b) {
+      return a.start_frame30 != b.start_frame30 ? a.start_frame30 < b.start_frame30 : a.end_frame30 < b.end_frame30;
+    });
+    if (per_limb_out != nullptr) *per_limb_out = std::move(per_limb);
+    return out;
+  }
+};
+
 }  // namespace
 
 LmaOptions lma_options(const MethodParams& params, int threads) {
@@ -76,9 +377,11 @@ std::unique_ptr<SegmentationMethod> make_lma_paper_method() {
       "lma-paper", "Bouchard & Badler 2015: shift-ensemble deviation over both arms, row/column minima, arms merged");
 }
 
-std::unique_ptr<SegmentationMethod> make_lma_method() {
-  return std::make_unique<LmaMethod>(
-      "lma", "labanseg default: the paper's LMA pipeline with standardised Effort (improvements: docs/quality.md)");
+std::unique_ptr<SegmentationMethod> make_lma_method() { return std::make_unique<ScoredLmaMethod>(); }
+
+std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input, const MethodParams& params,
+                                                 std::vector<Segment>* segments) {
+  return ScoredLmaMethod().picture(input, params, segments);
 }
 
 }  // namespace labanseg

@@ -197,9 +197,12 @@ void write_segmentation_png(const std::string& path, const SegmentationPicture& 
   Canvas canvas(width, height);
   canvas.text(10, 8, picture.title, kBlack, 2);
 
+  // Colour range from what the bands hold (the deviation, or a method's rescaled score).
   std::vector<float> all;
   for (const LmaLimbAnalysis* a : picture.limbs) {
-    all.insert(all.end(), a->ensemble.deviation.begin(), a->ensemble.deviation.end());
+    for (const CandidateSpan& c : a->candidates) {
+      if (a->band.contains(c.first, c.last)) all.push_back(a->band.at(c.first, c.last));
+    }
   }
   float lo = 0.f, hi = 1.f;
   value_range(all, lo, hi);
@@ -207,20 +210,20 @@ void write_segmentation_png(const std::string& path, const SegmentationPicture& 
   for (int k = 0; k < n_limbs; ++k) {
     const LmaLimbAnalysis& a = *picture.limbs[static_cast<std::size_t>(k)];
     const int y = top + k * limb_px;
-    canvas.text(axis.x0, y, std::string(limb_name(a.limb)) +
-                                ": deviation D(start, length) over the valid band (white squares: truth spans, "
-                                "red crosses: this limb's segments)",
+    canvas.text(axis.x0, y, std::string(limb_name(a.limb)) + ": " + picture.band_quantity +
+                                " of every candidate (start, length) in the valid band; dark = more likely a "
+                                "motion (white squares: truth spans, red crosses: this limb's segments)",
                 kBlack);
     draw_band(canvas, axis, y + 14, a, lo, hi, picture.truth);
     draw_scores(canvas, axis, y + 14 + band_px + kGapPx, frames, a);
   }
 
   // Colour legend: low deviation (agreement) is dark.
-  const int legend_x = width - 240, legend_y = 12;
+  const int legend_x = width - 180 - Canvas::text_width(picture.band_quantity), legend_y = 12;
   for (int i = 0; i < 150; ++i) canvas.fill_rect(legend_x + i, legend_y, legend_x + i, legend_y + 10, colormap_viridis(i / 149.0));
   canvas.text(legend_x, legend_y + 13, tick_label(lo, (hi - lo) / 4), kBlack);
   canvas.text(legend_x + 150, legend_y + 13, tick_label(hi, (hi - lo) / 4), kBlack, 1, TextAlign::kRight);
-  canvas.text(legend_x + 156, legend_y + 2, "deviation", kBlack);
+  canvas.text(legend_x + 156, legend_y + 2, picture.band_quantity, kBlack);
 
   // Timeline: every limb, the merged result, the truth.
   int y = timeline_y;

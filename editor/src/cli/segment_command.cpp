@@ -107,15 +107,20 @@ int run_segment(int argc, char** argv) {
 
   if (args.has("--heatmap")) {
     if (!is_lma(method_name)) throw UsageError{"--heatmap draws the deviation of the lma methods"};
-    const LmaOptions options = lma_options(params, input.threads);
     std::vector<LmaLimbAnalysis> analyses;
-    for (Limb limb : selected_limbs(tracks, params.at("limbs"), params.at("arm"))) {
-      analyses.push_back(analyse_limb_lma(model, limb_frames(tracks, limb), limb, options));
+    if (method_name == "lma") {
+      analyses = lma_scored_analyses(input, params);  // the band holds lma's pair score
+    } else {
+      const LmaOptions options = lma_options(params, input.threads);
+      for (Limb limb : selected_limbs(tracks, params.at("limbs"), params.at("arm"))) {
+        analyses.push_back(analyse_limb_lma(model, limb_frames(tracks, limb), limb, options));
+      }
     }
     SegmentationPicture picture;
     picture.title = take_path + "  (" + method_name + ", " + search + ")";
     for (const LmaLimbAnalysis& a : analyses) picture.limbs.push_back(&a);
     picture.merged = segments;
+    if (method_name == "lma") picture.band_quantity = "pair score (0 = best)";
     if (args.has("--truth")) {
       for (const TruthSpan& t : read_truth_csv(args.value("--truth"), take.fps)) {
         picture.truth.push_back(TruthMark{static_cast<int>(t.start_s * tracks.fps + 0.5),

@@ -1,11 +1,12 @@
 // `labanseg tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S]
-//  [--max-evaluations N] [--model MODEL] [--threads N]`: grid descent over the method's granularity
+//  [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json]`: grid descent over the method's granularity
 //  parameters on the
 // similarity score summed over the takes (paper 5.1; param_tuner.h), written as a params file.
 #include <cstdio>
 
 #include "commands.h"
 #include "eval_inputs.h"
+#include "labanseg/authoring/input_error.h"
 #include "labanseg/authoring/param_tuner.h"
 #include "labanseg/authoring/params_file.h"
 
@@ -15,7 +16,7 @@ int run_tune(int argc, char** argv) {
   ListArgs lists(argc, argv, 2, {"--truth"});
   const Args args(lists.argc(), lists.argv(), 1, {});
   args.allow_only(
-      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads"});
+      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params"});
   if (!args.has("--method")) throw UsageError{"--method M is required"};
   if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
   const std::vector<std::string> names = parse_method_list(args.value("--method"));
@@ -31,7 +32,17 @@ int run_tune(int argc, char** argv) {
   EffortModel model;
   const MethodContext context = method_context(args, names, model);
   const auto method = make_method(names.front());
-  const TuneResult r = tune_method(*method, resolve_params(*method, {}), takes, options, context);
+  // --params FILE: the descent starts there (and parameters that are not tuned stay there).
+  MethodParams start;
+  if (args.has("--params")) {
+    const ParamsFile given = read_params_file(args.value("--params"));
+    if (given.method != method->name()) {
+      throw InputError::in_file(args.value("--params"),
+                                "holds parameters of method " + given.method + ", not " + method->name());
+    }
+    start = given.params;
+  }
+  const TuneResult r = tune_method(*method, resolve_params(*method, start), takes, options, context);
 
   ParamsFile f;
   f.method = method->name();

@@ -24,6 +24,11 @@ struct LmaOptions {
   double pruned_speed_threshold = 1.5;
   double speed_sigma_s = 0.05;             // smoothing of that speed before taking minima
   EnsembleStandardization standardization = EnsembleStandardization::kModelDefault;
+  // Pruned search only: when > 0, the Effort of the windows [m - W, m - 1] and [m + 1, m + W]
+  // (W = this many 30 Hz frames, clipped to the take) around every candidate frame m is
+  // evaluated too (LmaLimbAnalysis::boundary_before/after; the `lma` pair score's Effort
+  // change points). 0 (the paper's pipeline) skips it.
+  int effort_window_frames = 0;
   int threads = 1;
 };
 
@@ -37,6 +42,10 @@ struct LmaLimbAnalysis {
   std::vector<CandidateSpan> candidates;  // every evaluated segment
   EnsembleResult ensemble;                // per candidate: deviation, mean and unshifted outputs
   std::vector<Segment> segments;          // this limb's segments with Effort and confidence
+  // With LmaOptions::effort_window_frames > 0: 12 ensemble-mean Effort outputs per entry of
+  // candidate_frames for the window before / after it; NaN where the clipped window is shorter
+  // than half of W or than 2 s + 2 frames (take ends). Empty otherwise.
+  std::vector<float> boundary_before, boundary_after;
 };
 
 // Analyses one limb track (30 Hz, body frame, as limb_frames() gives). Throws InputError when
@@ -48,6 +57,14 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
 // The options an LMA method's parameters (dense, sigma_frames, rise_threshold,
 // pruned_speed_threshold; see `labanseg segment --method lma-paper`) stand for.
 LmaOptions lma_options(const MethodParams& params, int threads);
+
+// The `lma` method's per-limb analyses for the heatmap picture (method_lma.cpp): the pruned
+// search of every selected limb with its band holding the pair score (pair_score.h) rescaled
+// to [0, 1], 0 = the best-scored candidate (dark), the start/end curves of that band, and the
+// limb's chosen segments as its minima. `segments` (when given) receives the method's final
+// segments. Throws InputError as SegmentationMethod::segment() does.
+std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input, const MethodParams& params,
+                                                 std::vector<Segment>* segments = nullptr);
 
 // Confidence of a segment with deviation `d` among all evaluated candidates: the share of
 // candidates whose deviation is higher (1 = the most agreed-on candidate of the take).

@@ -24,6 +24,9 @@ struct SegmentationPicture {
   std::vector<Segment> merged;                // the final segments
   std::vector<TruthMark> truth;               // optional
   int max_width_px = 1900;                    // picture width limit; long takes are squeezed
+  // What the band holds (legend and panel titles): the paper's deviation, or the `lma` pair
+  // score rescaled so that 0 is the best candidate. Low is dark either way.
+  std::string band_quantity = "deviation";
 };
 
 // Writes the picture as a PNG; throws InputError when it cannot be written or has no limb.

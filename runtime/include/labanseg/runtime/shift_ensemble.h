@@ -31,6 +31,9 @@ struct EnsembleResult {
   std::vector<float> deviation;     // one per candidate (Eq. 1)
   std::vector<float> mean_outputs;  // 12 per candidate (Eq. 2), factor-major
   std::vector<float> unshifted;     // 12 per candidate: classifier (0, 0)
+  // One per candidate: ensemble_label_agreement() (the share of classifiers that pick the
+  // mean's Effort element, over the 4 factors), in [0, 1].
+  std::vector<float> label_agreement;
 };
 
 // How inputs are standardised before the nets (EffortModel::standardization()).
@@ -78,5 +81,12 @@ Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float
 // classifiers (shift-major). Writes their mean to `mean12` and returns the deviation
 // d = mean over the classifiers of |m - x_k|_1 (0 for shift_count < 1).
 float ensemble_deviation(Span<const float> outputs, int shift_count, Span<float> mean12);
+
+// Agreement on the Effort *label* rather than on the raw outputs: for each factor the element
+// the mean `mean12` picks (its largest output), and the share of the `shift_count` classifiers
+// in `outputs` (shift-major, 12 each) whose own largest output of that factor is the same
+// element, averaged over the 4 factors. In [0, 1]; 1 = every classifier names the same
+// elements; 0 for shift_count < 1 or short spans. Ties pick the lower element.
+float ensemble_label_agreement(Span<const float> outputs, int shift_count, Span<const float> mean12);
 
 }  // namespace labanseg

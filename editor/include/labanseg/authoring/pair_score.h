@@ -1,0 +1,89 @@
+// The pair score of the `lma` method (issue 6, "a pair score that carries information"): how
+// likely a candidate segment [a, b] of one limb (30 Hz frames, inclusive; a and b speed minima
+// of the pruned search) is a motion an animator would cut. Each term is a number per candidate,
+// higher = more likely; combine_pair_terms() z-scores each term over the candidates it is given
+// and takes a weighted sum (the `lma` method gives it every limb's candidates of a take at once).
+// Which terms carry information is measured by the pair AUC (docs/quality.md), not assumed.
+//
+// Terms (the body units are those of body_frame.h; speeds in body units per second):
+//   depth            log((peak + e) / (max(s_a, s_b) + e)): the limb is still at both
+//                    boundaries and moves in between (s = end-effector speed, peak = its
+//                    maximum over [a, b], e = kSpeedEpsilon).
+//   single           -(prominence of the deepest interior speed valley) / (peak + e): a candidate
+//                    that holds two motions has a deep stop inside; 0 when there is none.
+//   posture          -(mean distance of the limb's three joints between frames a and b), body
+//                    units: the limb comes back to where it started.
+//   effort_change    Effort change points: (C(a) + C(b)) / 2 - max C(m) over the boundary frames
+//                    m strictly inside, C(m) = |E_before(m) - E_after(m)|_1 (12 standardised
+//                    Effort outputs of the windows just before and after m); 0 inside-term when
+//                    no boundary frame lies inside.
+//   effort_contrast  (|E(a,b) - E_before(a)|_1 + |E(a,b) - E_after(b)|_1) / 2: the segment's own
+//                    Effort (the ensemble mean) differs from what precedes and follows it.
+//   label_agreement  the share of the shift classifiers that pick the mean's Effort element
+//                    (ensemble_label_agreement), averaged over the factors.
+//   deviation        -D(a, b), the paper's signal (Eq. 1), for the ablation.
+// A term whose inputs are missing (no Effort windows, no ensemble) is 0 for every candidate.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "labanseg/runtime/limb.h"
+#include "labanseg/runtime/shift_ensemble.h"
+
+namespace labanseg {
+
+enum class PairTerm {
+  kDepth,
+  kSingle,
+  kPosture,
+  kEffortChange,
+  kEffortContrast,
+  kLabelAgreement,
+  kDeviation,
+  kCount
+};
+constexpr int kPairTermCount = static_cast<int>(PairTerm::kCount);
+
+// "depth", "single", "posture", "effort_change", "effort_contrast", "label_agreement",
+// "deviation". Never null.
+const char* pair_term_name(PairTerm term);
+
+constexpr double kSpeedEpsilon = 0.1;  // body units/s, keeps the speed ratios finite
+
+// The Effort of the windows around each boundary frame (LmaLimbAnalysis::boundary_before /
+// boundary_after): 12 floats per frame of `frames`, NaN where the window did not fit the take.
+struct BoundaryEffort {
+  const std::vector<int>* frames = nullptr;  // sorted 30 Hz frames (the pruned candidates)
+  const std::vector<float>* before = nullptr;
+  const std::vector<float>* after = nullptr;
+};
+
+// What the terms read for one limb; pointers are not owned and must outlive the call.
+struct PairTermInput {
+  const std::vector<double>* speed = nullptr;         // end-effector speed per 30 Hz frame
+  const std::vector<LimbFrame>* frames = nullptr;     // the limb track (posture)
+  const std::vector<CandidateSpan>* candidates = nullptr;
+  const EnsembleResult* ensemble = nullptr;  // per candidate; null: Effort terms are 0
+  BoundaryEffort boundary_effort;            // null members: the effort_change/contrast terms are 0
+};
+
+using PairTerms = std::array<std::vector<double>, kPairTermCount>;
+using PairWeights = std::array<double, kPairTermCount>;
+
+// Every term for every candidate (each vector has one entry per candidate). Throws nothing;
+// candidates must lie inside the speed signal and the track.
+PairTerms compute_pair_terms(const PairTermInput& input);
+
+// The single terms, for tests and for callers with their own signals.
+double depth_term(const std::vector<double>& speed, int a, int b);
+double single_term(const std::vector<double>& speed, int a, int b);
+double posture_term(const std::vector<LimbFrame>& frames, int a, int b);
+// C(m) for every boundary frame: |before - after|_1 (NaN when either window is missing).
+std::vector<double> effort_change_points(const BoundaryEffort& effort);
+
+// Per term, (value - mean) / std over the candidates (0 when std is 0), times its weight,
+// summed. Terms with weight 0 are skipped. One score per candidate.
+std::vector<double> combine_pair_terms(const PairTerms& terms, const PairWeights& weights);
+
+}  // namespace labanseg

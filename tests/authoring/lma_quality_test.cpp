@@ -1,0 +1,56 @@
+// `lma` against `lma-paper` on real data (issue 6): with the trained default model, the pair
+// score of `lma` ranks the candidate pairs of CMU 86_01 that match a hand-made motion span
+// above the others better than the paper's deviation does; and `lma`'s segments are valid.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "labanseg/authoring/evaluation.h"
+#include "labanseg/authoring/segmentation.h"
+#include "labanseg/authoring/effort_model_builder.h"
+#include "test_data.h"
+
+using namespace labanseg;
+
+TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string model_path = test::source_path("assets/models/effort.lsm");
+  if (!std::ifstream(model_path).good()) {
+    MESSAGE("SKIPPED: no trained model at " << model_path);
+    return;
+  }
+  const EffortModel model = read_effort_model_file(model_path);
+  const std::vector<EvalTake> takes{load_eval_take(test::data_path("cmu86/86_01.amc"),
+                                                   test::data_path("cmu86/86_01.motions.csv"))};
+  MethodContext context;
+  context.effort_model = &model;
+  context.threads = 2;
+  const auto lma = make_method("lma");
+  const auto paper = make_method("lma-paper");
+  const MethodEvaluation ours = evaluate_method(*lma, resolve_params(*lma, {}), takes, 0.5, context);
+  const MethodEvaluation theirs = evaluate_method(*paper, resolve_params(*paper, {}), takes, 0.5, context);
+  MESSAGE("pair AUC on 86_01: lma " << ours.pair_auc << " (" << ours.pairs << " pairs), lma-paper "
+                                    << theirs.pair_auc << " (" << theirs.pairs << " pairs)");
+  REQUIRE(std::isfinite(ours.pair_auc));
+  REQUIRE(std::isfinite(theirs.pair_auc));
+  CHECK(ours.pair_auc > theirs.pair_auc + 0.05);
+  CHECK(ours.pair_auc > 0.6);
+
+  // The global decoder's segments never overlap by more than a shared boundary frame and lie
+  // in the take.
+  SegmentationInput input;
+  input.take = &takes.front().take;
+  input.tracks = &takes.front().tracks;
+  input.effort_model = &model;
+  input.threads = 2;
+  const std::vector<Segment> segs = lma->segment(input, resolve_params(*lma, {}));
+  REQUIRE(!segs.empty());
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    CHECK(segs[i].start_frame30 >= 0);
+    CHECK(segs[i].end_frame30 < takes.front().tracks.frame_count());
+    CHECK(segs[i].end_frame30 - segs[i].start_frame30 + 1 >= 20);
+    if (i > 0) CHECK(segs[i].start_frame30 >= segs[i - 1].end_frame30);
+    CHECK(segs[i].has_effort);
+  }
+}
