@@ -5,30 +5,9 @@
 # truth file, bad CSV line, bad params file) giving a one-line error and a non-zero exit.
 # Usage: bash eval_cli.sh LABANSEG_BIN DATA_DIR
 set -uo pipefail
-bin="$1"
-data="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/lib/cli_test_lib.sh"
 
 # One-line error on stderr, non-zero exit, the message containing $1.
-expect_error() {
-  local want="$1"; shift
-  "$bin" "$@" > "$tmp/out" 2> "$tmp/err"
-  local rc=$?
-  local lines
-  lines=$(wc -l < "$tmp/err")
-  if [ "$rc" -eq 0 ]; then fail "exit 0 for: $*"; return; fi
-  if ! grep -q -- "$want" "$tmp/err"; then fail "error for '$*' lacks '$want': $(cat "$tmp/err")"; return; fi
-  # Usage errors add one "usage:" line after the message; input errors are a single line.
-  if [ "$lines" -gt 2 ] || { [ "$lines" -eq 2 ] && ! sed -n 2p "$tmp/err" | grep -q '^usage:'; }; then
-    fail "error for '$*' is not one line: $(cat "$tmp/err")"; return
-  fi
-  ok
-}
 
 # --- bad input (needs no data) ---------------------------------------------------------
 printf 'start_frame,end_frame\n1,10\n' > "$tmp/good.csv"

@@ -6,14 +6,7 @@
 # prints the 33 relational features.
 # Usage: bash eval_downstream_cli.sh LABANSEG_BIN DATA_DIR
 set -uo pipefail
-bin="$1"
-data="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/lib/cli_test_lib.sh"
 
 rows=$("$bin" eval --list-features | grep -c '^| [0-9]')
 [ "$rows" -eq 33 ] && ok || fail "--list-features printed $rows features, expected 33"

@@ -6,15 +6,9 @@
 # an existing output left byte for byte unchanged and no new output created.
 # Usage: bash export_cli.sh LABANSEG_BIN DATA_DIR
 set -uo pipefail
-bin="$1"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/lib/cli_test_lib.sh"
 here="$(cd "$(dirname "$0")" && pwd)"
 take="$here/../../assets/takes/sample.bvh"
-failures=0
-passes=0
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 # segments FILE TAKE FRAMES FPS "ID:START:END:LIMB ..." — a segments file (1-based frames).
 segments() {

@@ -3,15 +3,8 @@
 # fixture (a one-line error naming the file, non-zero exit, never a crash).
 # Usage: bash info_cli.sh LABANSEG_BIN DATA_DIR
 set -uo pipefail
-bin="$1"
-data="$2"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
+source "$(dirname "$0")/lib/cli_test_lib.sh"
 fixtures="$root/tests/fixtures"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-passes=0
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 good() {
   if "$bin" info "$@" > "$tmp/out" 2> "$tmp/err" && grep -q "required roles found" "$tmp/out"; then

@@ -4,27 +4,9 @@
 # a non-zero exit. Real takes (86_01, a long gap-free ASF/AMC) run when the shared data exists.
 # Usage: bash segment_cli.sh LABANSEG_BIN DATA_DIR
 set -uo pipefail
-bin="$1"
-data="$2"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
+source "$(dirname "$0")/lib/cli_test_lib.sh"
 sample="$root/assets/takes/sample.bvh"
 model="$root/assets/models/effort.lsm"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-ok() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect_error() {
-  local want="$1"; shift
-  "$bin" "$@" > "$tmp/out" 2> "$tmp/err"
-  local rc=$?
-  if [ "$rc" -eq 0 ]; then fail "exit 0 for: $*"; return; fi
-  grep -q -- "$want" "$tmp/err" || { fail "error for '$*' lacks '$want': $(cat "$tmp/err")"; return; }
-  [ "$(grep -vc '^usage:' "$tmp/err")" -eq 1 ] || { fail "error for '$*' is not one line: $(cat "$tmp/err")"; return; }
-  ok
-}
 
 # Checks a segments JSON: the DESIGN.md fields, frames within the take, no NaN.
 check_json() {
