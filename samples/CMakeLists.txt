@@ -1,3 +1,4 @@
 # Small programs a game or tool programmer copies from; each is built and run by CTest.
 add_subdirectory(state_machine_player)
 add_subdirectory(live_input)
+add_subdirectory(engine_host)

@@ -1,0 +1,77 @@
+# Tests of the plugin (plugin/): the C ABI as bindings use it.
+#   plugin_api_tests        doctest: misuse (null/freed/other-kind handles, wrong sizes, files that
+#                           are not models, bad skeletons), roles, threads, offline methods
+#   plugin_c99_*            a C99 program (-std=c99 -pedantic -Werror) streams a whole take and
+#                           segments it offline; it must get the C++ library's events and segments
+#   plugin_ctypes_86_01     Python ctypes streams 86_01 and prints the events (same check)
+#   plugin_exports          liblabanseg exports the labanseg_* functions of labanseg.h and nothing else
+#   plugin_install_consumer cmake --install to a temporary prefix, then a project outside the tree
+#                           uses find_package(labanseg) for labanseg::runtime and labanseg::plugin
+# The reference files come from plugin_reference (the C++ library on the same take) as CTest
+# fixtures. 86_01 needs the shared data (SKIPPED without it; a failure under LABANSEG_REQUIRE_DATA=1).
+set(model ${PROJECT_SOURCE_DIR}/assets/models/effort.lsm)
+
+add_executable(plugin_api_tests plugin_api_test.cpp)
+target_link_libraries(plugin_api_tests PRIVATE labanseg::plugin labanseg::authoring labanseg_test_main)
+labanseg_warnings(plugin_api_tests)
+add_test(NAME plugin_api_tests COMMAND plugin_api_tests)
+
+add_executable(plugin_reference plugin_reference.cpp)
+target_link_libraries(plugin_reference PRIVATE labanseg::authoring)
+labanseg_warnings(plugin_reference)
+
+add_executable(plugin_c99_stream c_stream_test.c)
+target_link_libraries(plugin_c99_stream PRIVATE labanseg::plugin m)
+set_target_properties(plugin_c99_stream PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(plugin_c99_stream PRIVATE -std=c99 -pedantic -Wall -Wextra -Wconversion -Werror)
+
+set(ref_dir ${CMAKE_CURRENT_BINARY_DIR}/reference)
+file(MAKE_DIRECTORY ${ref_dir})
+# name  take  extra reference args
+set(cases "sample|${PROJECT_SOURCE_DIR}/assets/takes/sample.bvh|"
+          "86_01|${LABANSEG_SHARED_DATA}/cmu86/86_01.amc|--skip-if-missing")
+foreach(c ${cases})
+  string(REPLACE "|" ";" parts "${c}")
+  list(GET parts 0 name)
+  list(GET parts 1 take)
+  list(LENGTH parts n)
+  set(extra "")
+  if(n GREATER 2)
+    list(GET parts 2 extra)
+  endif()
+  add_test(NAME plugin_reference_${name} COMMAND plugin_reference ${take} ${model} ${ref_dir}/${name} ${extra})
+  set_tests_properties(plugin_reference_${name} PROPERTIES FIXTURES_SETUP plugin_ref_${name})
+  add_test(NAME plugin_c99_${name} COMMAND plugin_c99_stream ${model} ${ref_dir}/${name})
+  set_tests_properties(plugin_c99_${name} PROPERTIES FIXTURES_REQUIRED plugin_ref_${name}
+                       PASS_REGULAR_EXPRESSION "c_stream_test: OK|SKIPPED")
+endforeach()
+
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME plugin_ctypes_86_01 COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ctypes_stream.py
+           $<TARGET_FILE:labanseg_plugin> ${model} ${ref_dir}/86_01)
+  set(ctypes_env "")
+  if(LABANSEG_SANITIZE)
+    # An ASan-instrumented shared library in an uninstrumented interpreter: the runtime goes first.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE asan_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(ctypes_env "LD_PRELOAD=${asan_lib};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  set_tests_properties(plugin_ctypes_86_01 PROPERTIES FIXTURES_REQUIRED plugin_ref_86_01
+                       PASS_REGULAR_EXPRESSION "ctypes_stream: OK|SKIPPED" ENVIRONMENT "${ctypes_env}")
+else()
+  message(STATUS "plugin ctypes test: no python3; not registered")
+endif()
+
+add_test(NAME plugin_exports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exports_check.sh
+         $<TARGET_FILE:labanseg_plugin> ${PROJECT_SOURCE_DIR}/plugin/include/labanseg/labanseg.h)
+
+set(consumer_flags "")
+if(LABANSEG_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME plugin_install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh
+         ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+         ${CMAKE_CURRENT_BINARY_DIR}/install_consumer ${model} "${consumer_flags}")
+set_tests_properties(plugin_install_consumer PROPERTIES TIMEOUT 600
+                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
