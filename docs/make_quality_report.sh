@@ -61,6 +61,7 @@ VARIANTS=(
   "lma_arms_only|lma|limbs=2"
   "lma_deviation_score|lma|w_depth=0 w_effort_contrast=0 w_posture=0 w_deviation=1"
   "lma_rowcol_decoder|lma|decoder=0"
+  "lma_no_activity_gate|lma|min_peak_speed=0"
   "lma-paper|lma-paper|"
   "lma-paper_whole_body|lma-paper|limbs=4"
   "velocity|velocity|"

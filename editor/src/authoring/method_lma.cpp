@@ -104,6 +104,14 @@ class ScoredLmaMethod : public SegmentationMethod {
     specs.push_back(decoder);
     specs.push_back({"select_threshold", 0.0, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
                      "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
+    // Default chosen on the tuning take of docs/quality.md (the throwing chain): the smallest gate
+    // at which its similarity stops improving (0 -> -3.5, 1 -> -1.0, 2, 3, 4 -> 0.0).
+    // Held fixed while tuning (as the limb count is) so that docs/quality.md can ablate it.
+    ParamSpec gate{"min_peak_speed", 2.0, 0.0, 10.0, 0.5, "body units/s",
+                   "decoder 1: a pair is eligible only when its limb's end effector reaches this speed inside it "
+                   "(0 = off); keeps still limbs (legs during arm gestures) from proposing motions"};
+    gate.tuned = false;
+    specs.push_back(gate);
     specs.push_back({"sigma_frames", 2.0, 0.0, 15.0, 1.0, "frames at 30 Hz",
                      "decoder 0: Gaussian smoothing of the start/end scores"});
     specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
@@ -182,6 +190,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     LmaLimbAnalysis analysis;
     std::vector<double> score;  // one per analysis.candidates
     std::vector<float> sorted_score;
+    std::vector<double> peak_speed;  // per candidate: the end effector's top speed inside, body units/s
   };
 
   static double default_weight(PairTerm term) {
@@ -214,6 +223,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     CacheKey key;
     std::shared_ptr<const LmaLimbAnalysis> analysis;
     std::shared_ptr<const PairTerms> terms;
+    std::shared_ptr<const std::vector<double>> peak_speed;
   };
   static constexpr std::size_t kCacheEntries = 16;
 
@@ -265,6 +275,7 @@ class ScoredLmaMethod : public SegmentationMethod {
         }
         entry.key = key;
         entry.terms = std::make_shared<const PairTerms>(compute_pair_terms(in));
+        entry.peak_speed = std::make_shared<const std::vector<double>>(peak_speeds(speed, analysis->candidates));
         entry.analysis = std::move(analysis);
         std::lock_guard<std::mutex> lock(cache_mutex_);
         cache_.push_back(entry);
@@ -273,6 +284,7 @@ class ScoredLmaMethod : public SegmentationMethod {
       LimbScore l;
       l.limb = limb;
       l.analysis = *entry.analysis;
+      l.peak_speed = *entry.peak_speed;
       for (std::size_t t = 0; t < all_terms.size(); ++t) {
         all_terms[t].insert(all_terms[t].end(), (*entry.terms)[t].begin(), (*entry.terms)[t].end());
       }
@@ -291,6 +303,20 @@ class ScoredLmaMethod : public SegmentationMethod {
       std::sort(l.sorted_score.begin(), l.sorted_score.end());
     }
     return out;
+  }
+
+  // The end effector's top speed over each candidate (body units/s).
+  static std::vector<double> peak_speeds(const std::vector<double>& speed, const std::vector<CandidateSpan>& candidates) {
+    std::vector<double> peaks;
+    peaks.reserve(candidates.size());
+    for (const CandidateSpan& c : candidates) {
+      double peak = 0.0;
+      for (int f = std::max(0, c.first); f <= c.last && f < static_cast<int>(speed.size()); ++f) {
+        peak = std::max(peak, speed[static_cast<std::size_t>(f)]);
+      }
+      peaks.push_back(peak);
+    }
+    return peaks;
   }
 
   mutable std::mutex cache_mutex_;
@@ -319,10 +345,12 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::vector<Segment> out;
     if (param(params, "decoder") >= 0.5) {
       const double threshold = param(params, "select_threshold");
+      const double min_peak = param(params, "min_peak_speed");
       std::vector<WeightedInterval> intervals;
       std::vector<std::pair<std::size_t, std::size_t>> source;  // (limb, candidate)
       for (std::size_t k = 0; k < limbs.size(); ++k) {
         for (std::size_t c = 0; c < limbs[k].score.size(); ++c) {
+          if (limbs[k].peak_speed[c] < min_peak) continue;  // the limb hardly moves: not a motion
           intervals.push_back({limbs[k].analysis.candidates[c].first, limbs[k].analysis.candidates[c].last,
                                limbs[k].score[c] - threshold});
           source.push_back({k, c});
