@@ -22,12 +22,14 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "labanseg/authoring/editor_document.h"
@@ -239,7 +241,13 @@ int run(const Args& args) {
   const std::string model = args.model.empty() ? "assets/models/effort.lsm" : args.model;
 
   // [engine] window, GL context, ImGui — the host owns all of it.
-  if (!glfwInit())
+  // A loaded X server (Xvfb in CI) can refuse a connection for a moment: three tries.
+  bool glfw_ready = false;
+  for (int attempt = 0; attempt < 3 && !glfw_ready; ++attempt) {
+    glfw_ready = glfwInit() == GLFW_TRUE;
+    if (!glfw_ready) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  if (!glfw_ready)
     throw std::runtime_error("cannot initialise GLFW (no display? run under xvfb-run)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);

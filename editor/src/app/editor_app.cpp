@@ -105,12 +105,30 @@ void load_font() {
 
 double now_s() { return glfwGetTime(); }
 
+// GLFW's last error description, for the message when initialisation fails.
+std::string g_glfw_error;
+void remember_glfw_error(int /*code*/, const char* description) {
+  g_glfw_error = description != nullptr ? description : "";
+}
+
+// glfwInit, tried three times 0.2 s apart: a loaded X server (Xvfb under CI) can refuse a
+// connection for a moment. Throws with GLFW's own reason when every try fails.
+void init_glfw() {
+  glfwSetErrorCallback(remember_glfw_error);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (glfwInit()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  throw std::runtime_error("labanseg-editor: cannot initialise GLFW (no display?)" +
+                           (g_glfw_error.empty() ? std::string() : ": " + g_glfw_error));
+}
+
 }  // namespace
 
 // [SECTION] Lifetime
 
 EditorApp::EditorApp(EditorOptions options) : options_(std::move(options)) {
-  if (!glfwInit()) throw std::runtime_error("labanseg-editor: cannot initialise GLFW (no display?)");
+  init_glfw();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
