@@ -41,19 +41,6 @@ void print_case(const char* name, double figure, const char* unit, double target
               unit, figure / target);
 }
 
-// The trained default model when there is one, else random weights with the paper's sizes
-// (the cost depends on the sizes, not on the weights).
-EffortModel bench_model(std::string& which) {
-  try {
-    const std::string path = effort_model_path("");
-    which = path;
-    return read_effort_model_file(path);
-  } catch (const InputError&) {
-    which = "synthetic model with the paper's sizes (no trained model found)";
-    return load_synthetic_effort_model(SyntheticModelShape{});
-  }
-}
-
 std::string sample_take_path() {
   const std::string relative = "assets/takes/sample.bvh";
   if (std::filesystem::exists(relative)) return relative;
@@ -69,7 +56,7 @@ std::string sample_take_path() {
 // dense, 20.2 s pruned with 63 candidate boundaries).
 void bench_segmentation(const std::function<bool(const char*)>& wanted) {
   std::string which;
-  const EffortModel model = bench_model(which);
+  const EffortModel model = bench_effort_model(which);
   const Take take = load_take(sample_take_path());
   const BodyTracks tracks = make_body_tracks(take, take_roles(take));
   std::vector<LimbFrame> frames = limb_frames(tracks, Limb::kRightArm);
@@ -104,6 +91,17 @@ void bench_segmentation(const std::function<bool(const char*)>& wanted) {
 }
 
 }  // namespace
+
+EffortModel bench_effort_model(std::string& which) {
+  try {
+    const std::string path = effort_model_path("");
+    which = path;
+    return read_effort_model_file(path);
+  } catch (const InputError&) {
+    which = "synthetic model with the paper's sizes (no trained model found)";
+    return load_synthetic_effort_model(SyntheticModelShape{});
+  }
+}
 
 std::string default_bench_data_dir() {
 #ifdef LABANSEG_DEFAULT_DATA_DIR

@@ -8,27 +8,14 @@
 #include <string_view>
 #include <vector>
 
-#include "effort_model_path.h"
-#include "labanseg/authoring/effort_model_builder.h"
+#include "bench_cases.h"
 #include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/synthetic_effort_model.h"
 #include "labanseg/authoring/take_loader.h"
 #include "labanseg/authoring/take_roles.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 namespace labanseg::cli {
 namespace {
-
-EffortModel stream_bench_model(std::string& which) {
-  try {
-    const std::string path = effort_model_path("");
-    which = path;
-    return read_effort_model_file(path);
-  } catch (const InputError&) {
-    which = "synthetic model with the paper's sizes (no trained model found)";
-    return load_synthetic_effort_model(SyntheticModelShape{});
-  }
-}
 
 struct PushTimes {
   std::vector<double> us;  // per push (+ poll), microseconds
@@ -111,7 +98,7 @@ void report(const char* label, const PushTimes& t, bool per_core) {
 void bench_stream(const std::function<bool(const char*)>& wanted, const std::string& data_dir) {
   if (!wanted("stream")) return;
   std::string which;
-  const EffortModel model = stream_bench_model(which);
+  const EffortModel model = bench_effort_model(which);
   std::printf("(stream: model %s)\n", which.c_str());
   std::string sample = "assets/takes/sample.bvh";
 #ifdef LABANSEG_SOURCE_DIR
