@@ -77,6 +77,22 @@ TEST_CASE("tune: the evaluation budget and untuned parameters are respected") {
   CHECK(rv.params.at("peak_speed") == 40.0);  // climbs to its maximum
 }
 
+TEST_CASE("tune: the line sweep crosses a plateau the descent cannot see past") {
+  // Flat everywhere but a narrow peak at length 6.8 s (0.3 + 13 steps of 0.5): the +-step
+  // descent from 2 s sees only ties and stops; the sweep finds the peak.
+  const auto grid = make_method("grid");
+  auto objective = [](const MethodParams& p) { return std::abs(p.at("length_s") - 6.8) < 1e-6 ? 1.0 : 0.0; };
+  TuneOptions descent_only;
+  descent_only.line_search = false;
+  const TuneResult local = tune_params(*grid, resolve_params(*grid, {}), objective, descent_only);
+  CHECK(local.score == 0.0);
+  CHECK(local.params.at("length_s") == 2.0);
+  const TuneResult swept = tune_params(*grid, resolve_params(*grid, {}), objective);
+  CHECK(swept.score == 1.0);
+  CHECK(swept.params.at("length_s") == doctest::Approx(6.8));
+  CHECK(swept.params.at("offset_s") == 0.0);  // a tie never moves a parameter
+}
+
 TEST_CASE("tune: velocity improves its score on the synthetic sample take") {
   SyntheticTake sample = make_synthetic_take();
   EvalTake t;
