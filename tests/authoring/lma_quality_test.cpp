@@ -54,3 +54,44 @@ TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
     CHECK(segs[i].has_effort);
   }
 }
+
+TEST_CASE("lma: the shared instance's cache answers a decoder change exactly as a fresh instance") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string model_path = test::source_path("assets/models/effort.lsm");
+  if (!std::ifstream(model_path).good()) {
+    MESSAGE("SKIPPED: no trained model at " << model_path);
+    return;
+  }
+  const EffortModel model = read_effort_model_file(model_path);
+  const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
+  SegmentationInput input;
+  input.take = &take.take;
+  input.tracks = &take.tracks;
+  input.effort_model = &model;
+  input.threads = 2;
+  const SegmentationMethod* shared = shared_method("lma");
+  REQUIRE(shared != nullptr);
+  CHECK(shared_method("lma") == shared);
+  CHECK(shared_method("no-such-method") == nullptr);
+  auto same = [](const std::vector<Segment>& x, const std::vector<Segment>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i].start_frame30 != y[i].start_frame30 || x[i].end_frame30 != y[i].end_frame30 ||
+          x[i].limb != y[i].limb || x[i].effort != y[i].effort) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const MethodParams a = resolve_params(*shared, {});
+  const MethodParams b = resolve_params(*shared, {{"select_threshold", 2.0}});
+  const MethodParams c = resolve_params(*shared, {{"pruned_speed_threshold", 1.0}});
+  const std::vector<Segment> first = shared->segment(input, a);
+  const std::vector<Segment> decoded = shared->segment(input, b);  // from the cache
+  const std::vector<Segment> reanalysed = shared->segment(input, c);  // new analyses
+  CHECK(decoded.size() < first.size());  // a higher threshold keeps fewer pairs
+  const auto fresh = make_method("lma");
+  CHECK(same(decoded, fresh->segment(input, b)));
+  CHECK(same(reanalysed, fresh->segment(input, c)));
+  CHECK(same(shared->segment(input, a), first));
+}

@@ -5,6 +5,7 @@
 
 #include "labanseg/authoring/input_error.h"
 #include "labanseg/authoring/limb_signals.h"
+#include "labanseg/authoring/track_gaps.h"
 #include "labanseg/runtime/feature_bank.h"
 
 namespace labanseg {
@@ -28,12 +29,23 @@ std::vector<CandidateSpan> dense_candidates(const SegmentBand& band) {
 // or end there).
 std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options) {
   const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
+  const int n = static_cast<int>(frames.size());
   std::vector<int> out = {0};
   for (int m : local_minima(speed)) {
     if (speed[static_cast<std::size_t>(m)] < options.pruned_speed_threshold) out.push_back(m);
   }
-  out.push_back(static_cast<int>(frames.size()) - 1);
+  out.push_back(n - 1);
+  // A long gap ends the motion before it and starts the one after it.
+  for (const CandidateSpan& g : options.gaps) {
+    if (g.first - 1 >= 0) out.push_back(g.first - 1);
+    if (g.last + 1 < n) out.push_back(g.last + 1);
+  }
+  std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (!options.gaps.empty()) {  // a boundary inside a gap bounds no usable candidate
+    out.erase(std::remove_if(out.begin(), out.end(), [&](int f) { return overlaps_gap(f, f, options.gaps); }),
+              out.end());
+  }
   return out;
 }
 
@@ -102,7 +114,7 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
 
   LmaLimbAnalysis a;
   a.limb = limb;
-  a.band = SegmentBand(n);
+  a.band = SegmentBand(n, kMinSegmentFrames, std::max(kMinSegmentFrames, options.max_segment_frames));
   FeatureBank bank;
   if (bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) != Status::kOk) {
     throw InputError("feature bank: cannot prepare the limb track");
@@ -112,6 +124,11 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
   } else {
     a.candidate_frames = pruned_boundaries(frames, options);
     a.candidates = pruned_candidates(a.band, a.candidate_frames);
+  }
+  if (!options.gaps.empty()) {
+    a.candidates.erase(std::remove_if(a.candidates.begin(), a.candidates.end(),
+                                      [&](const CandidateSpan& c) { return overlaps_gap(c.first, c.last, options.gaps); }),
+                       a.candidates.end());
   }
   if (a.candidates.empty()) return a;  // no candidate pair fits the length range
 

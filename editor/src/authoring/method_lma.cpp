@@ -1,5 +1,6 @@
 // The LMA methods: PerLimbMethods whose per-limb work is analyse_limb_lma().
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <mutex>
 
@@ -116,6 +117,11 @@ class ScoredLmaMethod : public SegmentationMethod {
                      "decoder 0: Gaussian smoothing of the start/end scores"});
     specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
                      "decoder 0: keep a score minimum only when the score rises by more than this after it"});
+    // Held fixed while tuning; docs/quality.md ablates longer candidates (they lost on the chains).
+    ParamSpec max_length{"max_length_s", kMaxSegmentFrames / 30.0, 1.0, 10.0, 0.5, "s",
+                         "longest candidate segment (the paper's 3.33 s); longer ones cost quadratically more pairs"};
+    max_length.tuned = false;
+    specs.push_back(max_length);
     ParamSpec limbs{"limbs", 4.0, 2.0, 4.0, 2.0, "limbs",
                     "2 = both arms (the paper's adjustment), 4 = arms and legs (whole body)"};
     limbs.tuned = false;
@@ -213,10 +219,11 @@ class ScoredLmaMethod : public SegmentationMethod {
     double fingerprint = 0.0;  // guards against a new take at a reused address
     Limb limb = Limb::kRightArm;
     double speed_threshold = 0.0, dense = 0.0;
-    int window = 0;
+    int window = 0, max_frames = 0;
     bool operator==(const CacheKey& o) const {
       return tracks == o.tracks && model == o.model && frames == o.frames && fingerprint == o.fingerprint &&
-             limb == o.limb && speed_threshold == o.speed_threshold && dense == o.dense && window == o.window;
+             limb == o.limb && speed_threshold == o.speed_threshold && dense == o.dense && window == o.window &&
+             max_frames == o.max_frames;
     }
   };
   struct CacheEntry {
@@ -248,12 +255,18 @@ class ScoredLmaMethod : public SegmentationMethod {
         weights[static_cast<std::size_t>(PairTerm::kEffortContrast)] != 0.0;
     LmaOptions options = lma_options(params, input.threads);
     options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
+    options.max_segment_frames = static_cast<int>(std::lround(param(params, "max_length_s") * 30.0));
+    const std::vector<Limb> limbs = selected_limbs(tracks, param(params, "limbs"), param(params, "arm"));
+    const std::vector<double> body_speed = weights[static_cast<std::size_t>(PairTerm::kBodyDepth)] != 0.0
+                                               ? whole_body_speed(tracks, limbs, options.speed_sigma_s)
+                                               : std::vector<double>();
     std::vector<LimbScore> out;
     PairTerms all_terms;
-    for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
+    for (Limb limb : limbs) {
       const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
       const CacheKey key{&tracks, input.effort_model, frames.size(), fingerprint(frames), limb,
-                         options.pruned_speed_threshold, param(params, "dense"), options.effort_window_frames};
+                         options.pruned_speed_threshold, param(params, "dense"), options.effort_window_frames,
+                         options.max_segment_frames};
       CacheEntry entry;
       {
         std::lock_guard<std::mutex> lock(cache_mutex_);
@@ -288,6 +301,11 @@ class ScoredLmaMethod : public SegmentationMethod {
       for (std::size_t t = 0; t < all_terms.size(); ++t) {
         all_terms[t].insert(all_terms[t].end(), (*entry.terms)[t].begin(), (*entry.terms)[t].end());
       }
+      if (!body_speed.empty()) {  // depends on every limb, so it is not cached with the limb's terms
+        std::vector<double>& body = all_terms[static_cast<std::size_t>(PairTerm::kBodyDepth)];
+        body.resize(body.size() - l.analysis.candidates.size());
+        for (const CandidateSpan& c : l.analysis.candidates) body.push_back(depth_term(body_speed, c.first, c.last));
+      }
       out.push_back(std::move(l));
     }
     // z-scores over every limb's candidates together, so that a limb that hardly moves (a leg
@@ -303,6 +321,22 @@ class ScoredLmaMethod : public SegmentationMethod {
       std::sort(l.sorted_score.begin(), l.sorted_score.end());
     }
     return out;
+  }
+
+  // Per 30 Hz frame the fastest of the limbs' end effectors (body frame) and of the pelvis in
+  // the world (its travel: walking, turning on the spot shows in the legs), body units/s.
+  static std::vector<double> whole_body_speed(const BodyTracks& tracks, const std::vector<Limb>& limbs, double sigma_s) {
+    std::vector<double> body(static_cast<std::size_t>(tracks.frame_count()), 0.0);
+    for (Limb limb : limbs) {
+      const std::vector<double> s = distal_speed(limb_frames(tracks, limb), tracks.fps, sigma_s);
+      for (std::size_t f = 0; f < body.size() && f < s.size(); ++f) body[f] = std::max(body[f], s[f]);
+    }
+    std::vector<LimbFrame> pelvis(body.size());
+    const float scale = tracks.body_scale_m > 0.f ? tracks.body_scale_m : 1.f;
+    for (std::size_t f = 0; f < body.size(); ++f) pelvis[f].distal = tracks.world[f][JointRole::kPelvis] * (1.f / scale);
+    const std::vector<double> travel = distal_speed(pelvis, tracks.fps, sigma_s);
+    for (std::size_t f = 0; f < body.size(); ++f) body[f] = std::max(body[f], travel[f]);
+    return body;
   }
 
   // The end effector's top speed over each candidate (body units/s).
@@ -409,7 +443,8 @@ std::unique_ptr<SegmentationMethod> make_lma_method() { return std::make_unique<
 
 std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input, const MethodParams& params,
                                                  std::vector<Segment>* segments) {
-  return ScoredLmaMethod().picture(input, params, segments);
+  // The shared instance, so that the picture reuses the limb analyses its segmentation cached.
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->picture(input, params, segments);
 }
 
 }  // namespace labanseg

@@ -1,5 +1,7 @@
 // The registry of segmentation methods (segmentation.h). The LMA methods are added here too.
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "baseline_methods.h"
@@ -33,6 +35,19 @@ std::unique_ptr<SegmentationMethod> make_method(const std::string& name) {
     if (name == e.name) return e.make();
   }
   return nullptr;
+}
+
+const SegmentationMethod* shared_method(const std::string& name) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<SegmentationMethod>> instances;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = instances.find(name);
+  if (it == instances.end()) {
+    std::unique_ptr<SegmentationMethod> m = make_method(name);
+    if (m == nullptr) return nullptr;
+    it = instances.emplace(name, std::move(m)).first;
+  }
+  return it->second.get();
 }
 
 std::vector<std::string> method_names() {

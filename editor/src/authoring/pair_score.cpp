@@ -43,6 +43,7 @@ const char* pair_term_name(PairTerm term) {
     case PairTerm::kEffortContrast: return "effort_contrast";
     case PairTerm::kLabelAgreement: return "label_agreement";
     case PairTerm::kDeviation: return "deviation";
+    case PairTerm::kBodyDepth: return "body_depth";
     case PairTerm::kCount: break;
   }
   return "unknown";
@@ -119,6 +120,7 @@ PairTerms compute_pair_terms(const PairTermInput& input) {
       term(PairTerm::kSingle)[c] = single_term(*input.speed, a, b);
     }
     if (input.frames != nullptr) term(PairTerm::kPosture)[c] = posture_term(*input.frames, a, b);
+    if (input.body_speed != nullptr) term(PairTerm::kBodyDepth)[c] = depth_term(*input.body_speed, a, b);
     if (has_ensemble) {
       term(PairTerm::kDeviation)[c] = -double(input.ensemble->deviation[c]);
       if (input.ensemble->label_agreement.size() == n) {

@@ -29,6 +29,14 @@ struct LmaOptions {
   // evaluated too (LmaLimbAnalysis::boundary_before/after; the `lma` pair score's Effort
   // change points). 0 (the paper's pipeline) skips it.
   int effort_window_frames = 0;
+  // Longest candidate segment, 30 Hz frames (the paper's 100 = 3.33 s [4.2]). The `lma` method
+  // reads longer ones too (its `max_length_s`): many motions an animator cuts are longer.
+  int max_segment_frames = kMaxSegmentFrames;
+  // Long gaps of the take (track_gaps.h: gap_spans(long_gaps(tracks))), 30 Hz frames,
+  // inclusive: a candidate with a frame inside one is never evaluated, so no segment spans a
+  // gap; in the pruned search the frames just before and after each gap are candidate
+  // boundaries too. Empty (the default): every frame is usable.
+  std::vector<CandidateSpan> gaps;
   int threads = 1;
 };
 

@@ -22,6 +22,9 @@
 //   label_agreement  the share of the shift classifiers that pick the mean's Effort element
 //                    (ensemble_label_agreement), averaged over the factors.
 //   deviation        -D(a, b), the paper's signal (Eq. 1), for the ablation.
+//   body_depth       depth over the whole body's speed (body_speed: per frame the fastest end
+//                    effector of the take's limbs or the pelvis' world speed): an animator cuts
+//                    where the whole body pauses, not where one limb does.
 // A term whose inputs are missing (no Effort windows, no ensemble) is 0 for every candidate.
 #pragma once
 
@@ -41,6 +44,7 @@ enum class PairTerm {
   kEffortContrast,
   kLabelAgreement,
   kDeviation,
+  kBodyDepth,
   kCount
 };
 constexpr int kPairTermCount = static_cast<int>(PairTerm::kCount);
@@ -62,6 +66,7 @@ struct BoundaryEffort {
 // What the terms read for one limb; pointers are not owned and must outlive the call.
 struct PairTermInput {
   const std::vector<double>* speed = nullptr;         // end-effector speed per 30 Hz frame
+  const std::vector<double>* body_speed = nullptr;    // whole-body speed per frame; null: body_depth is 0
   const std::vector<LimbFrame>* frames = nullptr;     // the limb track (posture)
   const std::vector<CandidateSpan>* candidates = nullptr;
   const EnsembleResult* ensemble = nullptr;  // per candidate; null: Effort terms are 0

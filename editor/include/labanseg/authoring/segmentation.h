@@ -87,4 +87,11 @@ MethodParams resolve_params(const SegmentationMethod& method, const MethodParams
 std::unique_ptr<SegmentationMethod> make_method(const std::string& name);
 std::vector<std::string> method_names();
 
+// One process-lifetime instance of the method `name` (nullptr for an unknown name), for callers
+// that segment the same take again and again with other parameters (the editor's parameter
+// panel, the tuner): a method that caches its costly per-take analysis (`lma` keeps its limbs'
+// ensemble runs, keyed by take and by the parameters they depend on) answers a decoder-only
+// change from that cache. Methods are safe to call from several threads at once.
+const SegmentationMethod* shared_method(const std::string& name);
+
 }  // namespace labanseg
