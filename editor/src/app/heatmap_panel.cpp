@@ -288,9 +288,10 @@ void draw_heatmap_panel(EditorDocument& doc, EditorUiState& ui) {
   dl->AddText(ImVec2(l1.x + 4.f, l0.y - 2.f), kMutedText, buf);
   std::snprintf(buf, sizeof buf, "%.2f", lo);
   dl->AddText(ImVec2(l1.x + 4.f, l1.y - ImGui::GetFontSize()), kMutedText, buf);
-  dl->AddText(ImVec2(l0.x - 4.f, p1.y + 2.f), caption, "D(a,b)");
+  const bool deviation = h.quantity == "D(a,b)";
+  dl->AddText(ImVec2(l0.x - 4.f, p1.y + 2.f), caption, h.quantity.c_str());
   dl->AddText(ImVec2(l1.x + 4.f, 0.5f * (l0.y + l1.y) - ImGui::GetFontSize()), kMutedText, "low =");
-  dl->AddText(ImVec2(l1.x + 4.f, 0.5f * (l0.y + l1.y)), kMutedText, "agree");
+  dl->AddText(ImVec2(l1.x + 4.f, 0.5f * (l0.y + l1.y)), kMutedText, deviation ? "agree" : "likely");
   // Key under the legend.
   const float line = ImGui::GetFontSize() + 2.f;
   dl->AddCircle(ImVec2(p1.x + 12.f, label_y + line * 0.5f), 4.f, IM_COL32(255, 255, 255, 220), 12, 1.5f);
@@ -321,10 +322,16 @@ void draw_heatmap_panel(EditorDocument& doc, EditorUiState& ui) {
                 native_frame_label(*take, cb).c_str());
     ImGui::Text("length %.2f s", (cb - ca + 1) / fps);
     if (in_band && std::isfinite(v)) {
-      ImGui::Text("deviation D = %.3f", v);
+      if (h.quantity == "D(a,b)") {
+        ImGui::Text("deviation D = %.3f", v);
+      } else {
+        ImGui::Text("pair score %.3f (0 = the take's best candidate)", v);
+      }
       ImGui::TextDisabled("click: select and play this segment");
     } else {
-      ImGui::TextDisabled(in_band ? "not evaluated (pruned search)" : "outside the 0.67-3.33 s band");
+      char band[64];
+      std::snprintf(band, sizeof band, "outside the %.2f-%.2f s band", h.band.min_length() / fps, h.band.max_length() / fps);
+      ImGui::TextDisabled("%s", in_band ? "not evaluated (pruned search)" : band);
     }
     ImGui::EndTooltip();
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && in_band) {

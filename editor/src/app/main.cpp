@@ -80,34 +80,39 @@ int bench(labanseg::EditorApp& app, int frames) {
   std::printf("  CPU per frame (all threads) %.1f ms: on an idle machine %.0f fps (1 core) to %.0f fps (%u cores)\n",
               cpu_ms, 1000.0 / cpu_ms, 1000.0 * cores / cpu_ms, cores);
 
-  // Parameter change -> proposals: toggle a tuned parameter of the current method.
+  // Parameter change -> proposals on screen, per tuned parameter of the current method: three
+  // changes to values not seen before (no cache can answer), median wall time. Methods that
+  // keep their costly analysis across decoder-only parameters (`lma`) show it here.
   const std::string method = doc.current_method();
   const auto m = make_method(method);
-  const ParamSpec* spec = nullptr;
-  std::vector<ParamSpec> specs = m->params();
-  for (const ParamSpec& s : specs) {
-    if (s.tuned && spec == nullptr && s.name != "merge_threshold_s") spec = &s;
-  }
-  if (spec == nullptr) return 0;
-  std::vector<double> wall, job;
-  for (int k = 0; k < 9; ++k) {
-    const double v = std::clamp(spec->default_value + ((k % 2) ? spec->step : 0.0), spec->min_value, spec->max_value);
-    const double start = seconds_now();
-    doc.set_method_param(method, spec->name, v);
-    const std::uint64_t gen = doc.params_generation();
-    for (int guard = 0; guard < 100000; ++guard) {
-      app.frame();
-      const ProposalSet* set = doc.proposals(method);
-      if (set != nullptr && set->generation == gen && !ui.job_running) break;
+  const MethodParams initial = resolve_params(*m, doc.method_params(method));
+  const bool dense = initial.count("dense") && initial.at("dense") > 0.5;
+  std::printf("parameter change -> proposals on screen (%s, %s search; target <= 100 ms), median of 3 new values:\n",
+              method.c_str(), dense ? "dense" : "pruned");
+  for (const ParamSpec& spec : m->params()) {
+    if (!spec.tuned) continue;
+    std::vector<double> wall, job;
+    const double base = initial.at(spec.name);
+    for (int k = 1; k <= 3; ++k) {
+      double v = base + k * spec.step * 0.25;
+      if (v > spec.max_value) v = base - k * spec.step * 0.25;
+      v = std::clamp(v, spec.min_value, spec.max_value);
+      const double start = seconds_now();
+      doc.set_method_param(method, spec.name, v);
+      const std::uint64_t gen = doc.params_generation();
+      for (int guard = 0; guard < 100000; ++guard) {
+        app.frame();
+        const ProposalSet* set = doc.proposals(method);
+        if (set != nullptr && set->generation == gen && !ui.job_running) break;
+      }
+      wall.push_back((seconds_now() - start) * 1000.0);
+      job.push_back(doc.proposals(method)->compute_ms);
     }
-    wall.push_back((seconds_now() - start) * 1000.0);
-    job.push_back(doc.proposals(method)->compute_ms);
+    doc.set_method_param(method, spec.name, base);
+    app.wait_for_jobs(120.0);
+    std::printf("  %-24s %8.1f ms (segmentation alone %.1f ms; ratio %.2f)\n", spec.name.c_str(), median(wall),
+                median(job), median(wall) / 100.0);
   }
-  std::printf("parameter change -> proposals on screen (%s %s, %s search): median %.1f ms over %zu changes "
-              "(segmentation alone %.1f ms; target <= 100, ratio %.2f)\n",
-              method.c_str(), spec->name.c_str(),
-              doc.method_params(method).count("dense") && doc.method_params(method).at("dense") > 0.5 ? "dense" : "pruned",
-              median(wall), wall.size(), median(job), median(wall) / 100.0);
   return 0;
 }
 

@@ -52,9 +52,10 @@ bool condition_kind_from_name(const std::string& name, ConditionKind& out) {
 
 // [SECTION] Document: take and parameters
 
-void EditorDocument::reset(std::shared_ptr<const LoadedTake> take) {
+void EditorDocument::reset(std::shared_ptr<const LoadedTake> take, const std::string& method) {
   *this = EditorDocument();
   take_ = std::move(take);
+  current_method_ = method;
 }
 
 void EditorDocument::set_current_method(const std::string& method) {

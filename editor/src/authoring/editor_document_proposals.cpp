@@ -42,7 +42,8 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
                               const std::string& method, const MethodParams& params,
                               const ProgressFn& progress, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::unique_ptr<SegmentationMethod> m = make_method(method);
+  // The shared instance: `lma` answers a decoder-only parameter change from its cached analyses.
+  const SegmentationMethod* m = shared_method(method);
   if (m == nullptr) {
     std::ostringstream known;
     for (const std::string& n : method_names()) known << " " << n;
@@ -135,9 +136,17 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
           if (cancelled(cancel)) return ProposalSet{method, out.params, {}, {}, 0.0, 0};
           step("heatmap");
           const LmaOptions options = lma_options(out.params, 1);
-          out.heatmaps.push_back(heatmap_of(
-              analyse_limb_lma(*model, limb_frames(take.tracks, arm.limb), arm.limb, options),
-              options.search == SearchMode::kDense));
+          if (method == "lma") {  // its own picture: the pair score over the arm's candidates (cached)
+            std::vector<LmaLimbAnalysis> picture = lma_scored_analyses(input, p);
+            if (!picture.empty()) {
+              out.heatmaps.push_back(heatmap_of(std::move(picture.front()), false));
+              out.heatmaps.back().quantity = "score";
+            }
+          } else {
+            out.heatmaps.push_back(heatmap_of(
+                analyse_limb_lma(*model, limb_frames(take.tracks, arm.limb), arm.limb, options),
+                options.search == SearchMode::kDense));
+          }
         }
       }
     }

@@ -86,6 +86,9 @@ struct LimbHeatmap {
   Limb limb = Limb::kRightArm;
   bool dense = false;                            // every band cell evaluated
   SegmentBand band;                              // D(a, b); NaN where not evaluated
+  // What `band` holds, for the legend: "D(a,b)" (the deviation, lma-paper) or "score" (`lma`:
+  // its pair score rescaled to [0, 1], 0 = the best candidate). Low = likely in both.
+  std::string quantity = "D(a,b)";
   std::vector<float> start_smooth, end_smooth;   // smoothed row/column means (NaN where none)
   std::vector<int> start_minima, end_minima;     // kept boundaries (30 Hz frames)
   std::vector<int> candidate_frames;             // pruned search: candidate boundaries
@@ -188,8 +191,9 @@ class EditorDocument {
 
   // -- take --------------------------------------------------------------------------------
   // Replaces the document with a new one on `take` (proposals, edits and history cleared,
-  // no project path). The previous document should have been saved by the caller.
-  void reset(std::shared_ptr<const LoadedTake> take);
+  // no project path), proposing with `method` (unsaved changes: none). The previous document
+  // should have been saved by the caller.
+  void reset(std::shared_ptr<const LoadedTake> take, const std::string& method = "velocity");
   bool has_take() const { return take_ != nullptr; }
   const LoadedTake* take() const { return take_.get(); }
   std::shared_ptr<const LoadedTake> shared_take() const { return take_; }
