@@ -14,19 +14,31 @@ Status EffortStandardizer::compute(Span<const float> rows, int count, int dim, f
   mean.assign(d, 0.f);
   scale.assign(d, 0.f);
   // Two passes in double: exact enough for thousands of vectors, no allocation beyond the
-  // two output arrays.
-  for (std::size_t i = 0; i < d; ++i) {
-    double sum = 0.0;
-    for (std::size_t v = 0; v < static_cast<std::size_t>(count); ++v) sum += rows[v * d + i];
-    const double m = sum / count;
-    double sq = 0.0;
-    for (std::size_t v = 0; v < static_cast<std::size_t>(count); ++v) {
-      const double e = rows[v * d + i] - m;
-      sq += e * e;
+  // two output arrays. Each feature's sums run over the vectors in order; features go in blocks
+  // of kBlock with their sums on the stack, so each pass reads the rows in contiguous pieces
+  // rather than one column at a time.
+  constexpr std::size_t kBlock = 64;
+  const std::size_t n = static_cast<std::size_t>(count);
+  for (std::size_t i0 = 0; i0 < d; i0 += kBlock) {
+    const std::size_t b = d - i0 < kBlock ? d - i0 : kBlock;
+    double sum[kBlock] = {}, m[kBlock], sq[kBlock] = {};
+    for (std::size_t v = 0; v < n; ++v) {
+      const float* row = rows.data() + v * d + i0;
+      for (std::size_t i = 0; i < b; ++i) sum[i] += row[i];
     }
-    const double sd = std::sqrt(sq / count);
-    mean[i] = static_cast<float>(m);
-    scale[i] = sd > min_std ? static_cast<float>(1.0 / sd) : 0.f;
+    for (std::size_t i = 0; i < b; ++i) m[i] = sum[i] / count;
+    for (std::size_t v = 0; v < n; ++v) {
+      const float* row = rows.data() + v * d + i0;
+      for (std::size_t i = 0; i < b; ++i) {
+        const double e = row[i] - m[i];
+        sq[i] += e * e;
+      }
+    }
+    for (std::size_t i = 0; i < b; ++i) {
+      const double sd = std::sqrt(sq[i] / count);
+      mean[i0 + i] = static_cast<float>(m[i]);
+      scale[i0 + i] = sd > min_std ? static_cast<float>(1.0 / sd) : 0.f;
+    }
   }
   return Status::kOk;
 }

@@ -6,6 +6,7 @@
 // [SECTION] Feature values (shared by evaluate and evaluate_selected)
 // [SECTION] prepare
 // [SECTION] evaluate, evaluate_selected
+// [SECTION] Evaluation plans
 //
 // Weighted sums. With u = (t - f) / L over [f, l] (L = l - f) and h = f + floor(L/2):
 //   rising  sum u s      = (S1 - f S0) / L                 S0 = sum s, S1 = sum t s over [f, l]
@@ -239,7 +240,9 @@ double displacement_value(const RangeContext& c, int p, int axis, int w, Feature
 struct SquaredMoments {
   double displacement2, deviation2, weight_total;
 };
-void squared_moments(const RangeContext& c, int p, SquaredMoments out[kWeightingCount]) {
+// Only the weightings in `mask` (bit w) are written.
+void squared_moments(const RangeContext& c, int p, SquaredMoments out[kWeightingCount],
+                     int mask = (1 << kWeightingCount) - 1) {
   // Weighted sums of x, y, z, x^2, y^2, z^2, xy, xz, yz (centred), each under 5 weightings.
   double m1[3][kWeightingCount], m2[3][3][kWeightingCount];
   double p0[3];
@@ -254,6 +257,7 @@ void squared_moments(const RangeContext& c, int p, SquaredMoments out[kWeighting
   weighted_all(range_sums(c, x + 2), c, m2[0][2]);
   weighted_all(range_sums(c, x + 4), c, m2[1][2]);
   for (int w = 0; w < kWeightingCount; ++w) {
+    if ((mask >> w & 1) == 0) continue;
     const double iw = c.inv_weight_total[w];
     double mean[3], cov[3][3];
     for (int a = 0; a < 3; ++a) mean[a] = m1[a][w] * iw;
@@ -450,7 +454,7 @@ Status FeatureBank::prepare(Span<const LimbFrame> track, int pad_frames) {
 
   const std::size_t fcount = static_cast<std::size_t>(frames);
   points_.resize(fcount * kPointStride);
-  std::vector<double>& values = values_;
+  Table& values = values_;
   values.resize(fcount * kChannelCount);
   signal_scratch_.resize(signal_scratch_size(frames));
   compute_signals(Span<const LimbFrame>(padded), points_.data(), values.data(),
@@ -545,6 +549,220 @@ Status FeatureBank::evaluate_selected(int first, int last, Span<const int> featu
     out[k] =
         static_cast<float>(feature_value(catalog[static_cast<std::size_t>(feature_indices[k])], c));
   }
+  return Status::kOk;
+}
+
+
+// [SECTION] Evaluation plans
+//
+// FeaturePlan encodings (int32 sequences):
+//   moments_: per channel  channel | n_mean | n_sum | n_std | (weighting, out) x (the means,
+//             then the sums, then the stds)
+//   extrema_: per weighting  weighting | n | n x (channel, out of max or -1, out of min or -1,
+//             1 when the start value is subtracted (displacement extremum) else 0)
+//   points_:  per point  point | n | weightings of its squared features (bit mask)
+//             | n x (feature index, out)   (displacement, squared, scans)
+//   copies_:  (from, to) pairs: a repeated index is computed once, at its first position
+// Groups are in ascending channel / weighting / point order, entries in feature_indices order.
+
+namespace {
+
+constexpr int kExtremumEntry = 4;
+
+}  // namespace
+
+Status FeaturePlan::build(Span<const int> feature_indices) {
+  moments_.clear();
+  extrema_.clear();
+  points_.clear();
+  copies_.clear();
+  size_ = 0;
+  for (int index : feature_indices) {
+    if (index < 0 || index >= kFeatureCount) return Status::kInvalidArgument;
+  }
+  std::vector<std::int32_t> first_at(kFeatureCount, -1);
+  const std::vector<CatalogEntry>& catalog = feature_catalog();
+  struct Extremum {
+    int channel, out_max, out_min, start;
+  };
+  // Per channel and reduction (mean, sum, std): (weighting, out) pairs.
+  std::vector<std::vector<std::int32_t>> moment_ops(kChannelCount * 3);
+  std::vector<std::vector<Extremum>> extremum_ops(kWeightingCount);
+  std::vector<std::vector<std::int32_t>> point_ops(kPointCount);
+  for (std::size_t k = 0; k < feature_indices.size(); ++k) {
+    const CatalogEntry& e = catalog[static_cast<std::size_t>(feature_indices[k])];
+    const int out = static_cast<int>(k);
+    std::int32_t& first = first_at[static_cast<std::size_t>(feature_indices[k])];
+    if (first >= 0) {
+      copies_.insert(copies_.end(), {first, out});
+      continue;
+    }
+    first = out;
+    const int w = static_cast<int>(e.spec.weighting);
+    const int r = static_cast<int>(e.spec.reduction);
+    switch (e.kind) {
+      case FeatureKind::kMoment: {
+        std::vector<std::int32_t>& ops = moment_ops[static_cast<std::size_t>(e.channel * 3 + r)];
+        ops.push_back(w);
+        ops.push_back(out);
+        break;
+      }
+      case FeatureKind::kExtremum:
+      case FeatureKind::kDisplacementExtremum: {
+        const bool displacement = e.kind == FeatureKind::kDisplacementExtremum;
+        const int channel =
+            displacement ? point_channel(e.point, kPositionSlot + e.axis) : e.channel;
+        const bool is_max = e.spec.reduction == FeatureReduction::kMax;
+        std::vector<Extremum>& ops = extremum_ops[static_cast<std::size_t>(w)];
+        // Max and min of one channel and window share an entry.
+        auto it = std::find_if(ops.begin(), ops.end(), [&](const Extremum& x) {
+          return x.channel == channel && x.start == (displacement ? 1 : 0) &&
+                 (is_max ? x.out_max : x.out_min) < 0;
+        });
+        if (it == ops.end()) {
+          ops.push_back({channel, -1, -1, displacement ? 1 : 0});
+          it = ops.end() - 1;
+        }
+        (is_max ? it->out_max : it->out_min) = out;
+        break;
+      }
+      default:
+        point_ops[static_cast<std::size_t>(e.point)].push_back(feature_indices[k]);
+        point_ops[static_cast<std::size_t>(e.point)].push_back(out);
+        break;
+    }
+  }
+  for (int ch = 0; ch < kChannelCount; ++ch) {
+    const std::vector<std::int32_t>* ops = &moment_ops[static_cast<std::size_t>(ch * 3)];
+    if (ops[0].empty() && ops[1].empty() && ops[2].empty()) continue;
+    moments_.insert(moments_.end(), {ch, static_cast<std::int32_t>(ops[0].size() / 2),
+                                     static_cast<std::int32_t>(ops[1].size() / 2),
+                                     static_cast<std::int32_t>(ops[2].size() / 2)});
+    for (int r = 0; r < 3; ++r) moments_.insert(moments_.end(), ops[r].begin(), ops[r].end());
+  }
+  for (int w = 0; w < kWeightingCount; ++w) {
+    const std::vector<Extremum>& ops = extremum_ops[static_cast<std::size_t>(w)];
+    if (ops.empty()) continue;
+    extrema_.insert(extrema_.end(), {w, static_cast<std::int32_t>(ops.size())});
+    for (const Extremum& x : ops)
+      extrema_.insert(extrema_.end(), {x.channel, x.out_max, x.out_min, x.start});
+  }
+  for (int p = 0; p < kPointCount; ++p) {
+    const std::vector<std::int32_t>& ops = point_ops[static_cast<std::size_t>(p)];
+    if (ops.empty()) continue;
+    int mask = 0;
+    for (std::size_t q = 0; q < ops.size(); q += 2) {
+      const CatalogEntry& e = catalog[static_cast<std::size_t>(ops[q])];
+      if (e.kind == FeatureKind::kDisplacementSquared || e.kind == FeatureKind::kDeviationSquared)
+        mask |= 1 << static_cast<int>(e.spec.weighting);
+    }
+    points_.insert(points_.end(), {p, static_cast<std::int32_t>(ops.size() / 2), mask});
+    points_.insert(points_.end(), ops.begin(), ops.end());
+  }
+  size_ = feature_indices.size();
+  return Status::kOk;
+}
+
+Status FeatureBank::evaluate_plan(int first, int last, const FeaturePlan& plan,
+                                  Span<float> out) const {
+  if (out.size() != plan.size() || !range_ok(first, last)) return Status::kInvalidArgument;
+  const int frames = frame_count_ + 2 * pad_frames_;
+  const RangeContext c =
+      make_context(first + pad_frames_, last + pad_frames_, sums_.data(), points_.data(),
+                   offsets_.data(), storage_.data(), extrema_layout(frames, kChannelCount));
+  float* o = out.data();
+
+  // Moments: a channel's prefix sums are read once for all of its weightings and reductions.
+  for (const std::int32_t *m = plan.moments_.data(), *end = m + plan.moments_.size(); m < end;) {
+    const int channel = m[0];
+    const int means = m[1], sums = m[2], stds = m[3];
+    m += 4;
+    const int k = channel * kSumsPerChannel;
+    double sum[kWeightingCount];
+    weighted_all(range_sums(c, k), c, sum);
+    const double offset = c.offsets[channel];
+    // The expressions of moment_value(), one reduction at a time.
+    for (int q = 0; q < means; ++q, m += 2) {
+      o[m[1]] = static_cast<float>(sum[m[0]] * c.inv_weight_total[m[0]] + offset);
+    }
+    for (int q = 0; q < sums; ++q, m += 2) {
+      o[m[1]] = static_cast<float>((sum[m[0]] + offset * c.weight_total[m[0]]) * kSecondsPerFrame);
+    }
+    if (stds > 0) {
+      double square[kWeightingCount];
+      weighted_all(range_sums(c, k + 2), c, square);
+      const double q_prefix = c.row_l[k + 2];
+      for (int q = 0; q < stds; ++q, m += 2) {
+        const int w = m[0];
+        const ChannelStats st{sum[w], square[w], c.weight_total[w], c.inv_weight_total[w], q_prefix};
+        o[m[1]] = static_cast<float>(moment_value(st, offset, c.cancellation, FeatureReduction::kStd));
+      }
+    }
+  }
+
+  // Extrema: a window's block decomposition is computed once for all of its channels; only the
+  // wanted one of max and min is looked up.
+  for (const std::int32_t *x = plan.extrema_.data(), *end = x + plan.extrema_.size(); x < end;) {
+    const int w = x[0];
+    const int count = x[1];
+    x += 2;
+    const WindowQuery q = window_query(c.lo[w], c.hi[w]);
+    const WindowQuery tail = w == kEdges ? window_query(c.lo[kEdges + 1], c.hi[kEdges + 1]) : q;
+    for (int e = 0; e < count; ++e, x += kExtremumEntry) {
+      double mx = 0.0, mn = 0.0;
+      if (x[1] >= 0 && x[2] >= 0) {
+        query_extrema(c.layout, c.extrema, q, x[0], mx, mn);
+      } else if (x[1] >= 0) {
+        mx = query_extremum<true>(c.layout, c.extrema, q, x[0]);
+      } else {
+        mn = query_extremum<false>(c.layout, c.extrema, q, x[0]);
+      }
+      if (w == kEdges) {
+        if (x[1] >= 0) mx = std::max(mx, query_extremum<true>(c.layout, c.extrema, tail, x[0]));
+        if (x[2] >= 0) mn = std::min(mn, query_extremum<false>(c.layout, c.extrema, tail, x[0]));
+      }
+      const double start = x[3] != 0 ? stored_value(c.layout, c.extrema, c.f, x[0]) : 0.0;
+      if (x[1] >= 0) o[x[1]] = static_cast<float>(x[3] != 0 ? mx - start : mx);
+      if (x[2] >= 0) o[x[2]] = static_cast<float>(x[3] != 0 ? mn - start : mn);
+    }
+  }
+
+  // Range-dependent features: a point's squared moments and scans are computed once.
+  const std::vector<CatalogEntry>& catalog = feature_catalog();
+  for (const std::int32_t *g = plan.points_.data(), *end = g + plan.points_.size(); g < end;) {
+    const int p = g[0];
+    const int count = g[1];
+    const int mask = g[2];
+    g += 3;
+    bool have_squared = false, have_scan = false;
+    SquaredMoments m[kWeightingCount];
+    double displacement_max = 0.0, deviation_max = 0.0;
+    for (int e = 0; e < count; ++e, g += 2) {
+      const CatalogEntry& entry = catalog[static_cast<std::size_t>(g[0])];
+      const int w = static_cast<int>(entry.spec.weighting);
+      double value;
+      switch (entry.kind) {
+        case FeatureKind::kDisplacementSquared:
+        case FeatureKind::kDeviationSquared:
+          if (!have_squared) squared_moments(c, p, m, mask), have_squared = true;
+          value = squared_value(entry.kind == FeatureKind::kDisplacementSquared
+                                    ? m[w].displacement2
+                                    : m[w].deviation2,
+                                m[w].weight_total, entry.spec.reduction);
+          break;
+        case FeatureKind::kDisplacementMax:
+        case FeatureKind::kDeviationMax:
+          if (!have_scan) scan_maxima(c, p, displacement_max, deviation_max), have_scan = true;
+          value = entry.kind == FeatureKind::kDisplacementMax ? displacement_max : deviation_max;
+          break;
+        default:
+          value = feature_value(entry, c);
+          break;
+      }
+      o[g[1]] = static_cast<float>(value);
+    }
+  }
+  for (std::size_t k = 0; k < plan.copies_.size(); k += 2) o[plan.copies_[k + 1]] = o[plan.copies_[k]];
   return Status::kOk;
 }
 

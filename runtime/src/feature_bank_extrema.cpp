@@ -77,6 +77,20 @@ void build_extrema(const ExtremaLayout& l, const double* values, double* storage
   }
 }
 
+WindowQuery window_query(int lo, int hi) {
+  WindowQuery q;
+  q.lo = lo;
+  q.hi = hi;
+  const int bl = lo / B, bh = hi / B;
+  q.inside = bl == bh;
+  if (!q.inside && bh - bl >= 2) {
+    q.level = floor_log2(bh - bl - 1);
+    q.b1 = bl + 1;
+    q.b2 = bh - (1 << q.level);
+  }
+  return q;
+}
+
 void channel_extrema(const ExtremaLayout& l, const double* storage, int channel, int lo, int hi,
                      double& max_out, double& min_out) {
   const int bl = lo / B;

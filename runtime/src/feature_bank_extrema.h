@@ -11,6 +11,7 @@
 // channel for one window reads a few contiguous rows.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 
 namespace labanseg::feature_bank_detail {
@@ -51,6 +52,74 @@ inline double stored_value(const ExtremaLayout& layout, const double* storage, i
 // Max and min of `channel` over frames [lo, hi], 0 <= lo <= hi < frames.
 void channel_extrema(const ExtremaLayout& layout, const double* storage, int channel, int lo,
                      int hi, double& max_out, double& min_out);
+
+// A window [lo, hi] decomposed once for many channels (channel_extrema does the same per call).
+struct WindowQuery {
+  int lo = 0, hi = 0;
+  bool inside = true;  // within one block: scan the values
+  int level = -1;      // sparse-table level of the inner blocks, -1 when there are none
+  int b1 = 0, b2 = 0;  // the two inner-block entries of that level
+};
+WindowQuery window_query(int lo, int hi);
+
+// Max (kMax) or min (kMin) of `channel` over the window: the value query_extrema() gives.
+template <bool kMax>
+inline double query_extremum(const ExtremaLayout& l, const double* storage, const WindowQuery& q,
+                             int channel) {
+  const std::size_t n = static_cast<std::size_t>(l.channels);
+  const auto pick = [](double a, double b) { return kMax ? (a < b ? b : a) : (b < a ? b : a); };
+  if (q.inside) {
+    const double* v = storage + l.values_at() + static_cast<std::size_t>(q.lo) * n + channel;
+    double r = *v;
+    for (int f = q.lo + 1; f <= q.hi; ++f) {
+      v += n;
+      r = kMax ? (*v > r ? *v : r) : (*v < r ? *v : r);
+    }
+    return r;
+  }
+  const std::size_t at_lo = static_cast<std::size_t>(q.lo) * n + channel;
+  const std::size_t at_hi = static_cast<std::size_t>(q.hi) * n + channel;
+  double r = kMax ? pick(storage[l.suffix_max_at() + at_lo], storage[l.prefix_max_at() + at_hi])
+                  : pick(storage[l.suffix_min_at() + at_lo], storage[l.prefix_min_at() + at_hi]);
+  if (q.level >= 0) {
+    const std::size_t row = static_cast<std::size_t>(q.level) * l.blocks;
+    const std::size_t e1 = (row + q.b1) * n + channel, e2 = (row + q.b2) * n + channel;
+    const std::size_t at = kMax ? l.block_max_at() : l.block_min_at();
+    r = pick(r, pick(storage[at + e1], storage[at + e2]));
+  }
+  return r;
+}
+
+// Max and min of `channel` over the window: the same values as channel_extrema(lo, hi).
+inline void query_extrema(const ExtremaLayout& l, const double* storage, const WindowQuery& q,
+                          int channel, double& max_out, double& min_out) {
+  const std::size_t n = static_cast<std::size_t>(l.channels);
+  if (q.inside) {
+    const double* v = storage + l.values_at() + static_cast<std::size_t>(q.lo) * n + channel;
+    double mx = *v, mn = mx;
+    for (int f = q.lo + 1; f <= q.hi; ++f) {
+      v += n;
+      const double x = *v;
+      mx = x > mx ? x : mx;
+      mn = x < mn ? x : mn;
+    }
+    max_out = mx;
+    min_out = mn;
+    return;
+  }
+  const std::size_t at_lo = static_cast<std::size_t>(q.lo) * n + channel;
+  const std::size_t at_hi = static_cast<std::size_t>(q.hi) * n + channel;
+  double mx = std::max(storage[l.suffix_max_at() + at_lo], storage[l.prefix_max_at() + at_hi]);
+  double mn = std::min(storage[l.suffix_min_at() + at_lo], storage[l.prefix_min_at() + at_hi]);
+  if (q.level >= 0) {
+    const std::size_t row = static_cast<std::size_t>(q.level) * l.blocks;
+    const std::size_t e1 = (row + q.b1) * n + channel, e2 = (row + q.b2) * n + channel;
+    mx = std::max(mx, std::max(storage[l.block_max_at() + e1], storage[l.block_max_at() + e2]));
+    mn = std::min(mn, std::min(storage[l.block_min_at() + e1], storage[l.block_min_at() + e2]));
+  }
+  max_out = mx;
+  min_out = mn;
+}
 
 // Max and min of every channel over frames [lo, hi] into max_out/min_out (channels each).
 void all_extrema(const ExtremaLayout& layout, const double* storage, int lo, int hi,

@@ -1,48 +1,75 @@
 #include "labanseg/runtime/shift_ensemble.h"
+#include "labanseg/runtime/large_page_allocator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <thread>
 #include <unordered_map>
 
-#include <Eigen/Core>
+// x86-64 with GCC or clang: SSE2 and AVX2 builds of the net kernel, picked at run time.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define LABANSEG_X86_KERNELS 1
+#include <immintrin.h>
+#endif
 
 namespace labanseg {
 namespace {
 
-using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// The frame ranges every classifier of every candidate reads, each once, and for each
-// (candidate, shift) the row of its range.
-struct RangeTable {
+// The frame ranges the classifiers of one chunk of candidates read, each once, and for each
+// (candidate, shift) the row of its range. Reused across chunks (a worker's scratch), so after
+// the first chunk nothing is allocated or page-faulted.
+struct ChunkRanges {
   std::vector<CandidateSpan> ranges;
-  std::vector<std::int32_t> row_of;  // candidates x shifts
+  std::vector<std::int32_t> row_of;  // chunk candidates x shifts
+  std::vector<std::int32_t> grid;    // dedupe table over (first, last), -1 = no row yet
+  std::unordered_map<std::uint64_t, std::int32_t> index;  // dedupe when the grid is too large
 };
 
-RangeTable collect_ranges(Span<const CandidateSpan> candidates, int max_shift) {
-  RangeTable table;
+// Most grid cells (int32) a chunk may use before deduplicating through the hash map instead.
+constexpr std::size_t kMaxGridCells = std::size_t{1} << 22;
+
+void collect_chunk_ranges(Span<const CandidateSpan> chunk, int max_shift, ChunkRanges& out) {
   const int side = 2 * max_shift + 1;
   const std::size_t shifts = static_cast<std::size_t>(side * side);
-  table.row_of.resize(candidates.size() * shifts);
-  std::unordered_map<std::uint64_t, std::int32_t> index;
-  index.reserve(candidates.size() * 4);
-  auto key = [](int first, int last) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) |
-           static_cast<std::uint32_t>(last);
-  };
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
+  out.ranges.clear();
+  out.row_of.resize(chunk.size() * shifts);
+  int f0 = chunk[0].first, f1 = f0, l0 = chunk[0].last, l1 = l0;
+  for (const CandidateSpan& c : chunk) {
+    f0 = std::min(f0, c.first), f1 = std::max(f1, c.first);
+    l0 = std::min(l0, c.last), l1 = std::max(l1, c.last);
+  }
+  f0 -= max_shift, l0 -= max_shift;
+  const std::size_t width = static_cast<std::size_t>(l1 + max_shift - l0 + 1);
+  const std::size_t cells = static_cast<std::size_t>(f1 + max_shift - f0 + 1) * width;
+  const bool use_grid = cells <= kMaxGridCells;
+  if (use_grid && out.grid.size() < cells) out.grid.resize(cells, -1);
+  if (!use_grid) out.index.clear();
+  for (std::size_t c = 0; c < chunk.size(); ++c) {
     for (int i = -max_shift; i <= max_shift; ++i) {
       for (int j = -max_shift; j <= max_shift; ++j) {
-        const int first = candidates[c].first + i, last = candidates[c].last + j;
-        const auto [it, inserted] =
-            index.emplace(key(first, last), static_cast<std::int32_t>(table.ranges.size()));
-        if (inserted) table.ranges.push_back(CandidateSpan{first, last});
-        table.row_of[c * shifts + static_cast<std::size_t>(effort_shift_index(i, j, max_shift))] =
-            it->second;
+        const int first = chunk[c].first + i, last = chunk[c].last + j;
+        std::int32_t row;
+        if (use_grid) {
+          std::int32_t& cell = out.grid[static_cast<std::size_t>(first - f0) * width +
+                                        static_cast<std::size_t>(last - l0)];
+          if (cell < 0) cell = static_cast<std::int32_t>(out.ranges.size()), out.ranges.push_back({first, last});
+          row = cell;
+        } else {
+          const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) |
+                                    static_cast<std::uint32_t>(last);
+          const auto [it, inserted] = out.index.emplace(key, static_cast<std::int32_t>(out.ranges.size()));
+          if (inserted) out.ranges.push_back({first, last});
+          row = it->second;
+        }
+        out.row_of[c * shifts + static_cast<std::size_t>(effort_shift_index(i, j, max_shift))] = row;
       }
     }
   }
-  return table;
+  if (use_grid) {  // leave the grid empty for the next chunk
+    for (const CandidateSpan& r : out.ranges) {
+      out.grid[static_cast<std::size_t>(r.first - f0) * width + static_cast<std::size_t>(r.last - l0)] = -1;
+    }
+  }
 }
 
 bool ranges_fit(const FeatureBank& bank, Span<const CandidateSpan> candidates, int max_shift) {
@@ -54,51 +81,187 @@ bool ranges_fit(const FeatureBank& bank, Span<const CandidateSpan> candidates, i
   return true;
 }
 
-// Features (the model's inputs) of every range, row-major ranges x U.
-Status range_features(const EffortModel& model, const FeatureBank& bank,
-                      const std::vector<CandidateSpan>& ranges, int threads, RowMatrix& out) {
-  const int u = model.input_count();
-  out.resize(static_cast<Eigen::Index>(ranges.size()), u);
-  std::vector<int> indices(model.input_features().begin(), model.input_features().end());
-  std::vector<Status> status(static_cast<std::size_t>(threads), Status::kOk);
-  auto work = [&](int t) {
-    for (std::size_t r = static_cast<std::size_t>(t); r < ranges.size(); r += static_cast<std::size_t>(threads)) {
-      const Status s = bank.evaluate_selected(
-          ranges[r].first, ranges[r].last, Span<const int>(indices.data(), indices.size()),
-          Span<float>(out.row(static_cast<Eigen::Index>(r)).data(), static_cast<std::size_t>(u)));
-      if (s != Status::kOk) status[static_cast<std::size_t>(t)] = s;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& th : pool) th.join();
-  for (Status s : status) {
+// The model's inputs of each range into `out` (row-major, ranges x plan.size()), standardised
+// by `z` when given: z = (x - mean) * scale.
+Status range_features(const FeaturePlan& plan, const FeatureBank& bank, Span<const CandidateSpan> ranges,
+                      const EffortStandardizer* z, float* out) {
+  const std::size_t u = plan.size();
+  for (std::size_t r = 0; r < ranges.size(); ++r) {
+    float* row = out + r * u;
+    const Status s = bank.evaluate_plan(ranges[r].first, ranges[r].last, plan, Span<float>(row, u));
     if (s != Status::kOk) return s;
+    if (z != nullptr) {
+      for (std::size_t q = 0; q < u; ++q) row[q] = (row[q] - z->mean[q]) * z->scale[q];
+    }
   }
   return Status::kOk;
 }
 
-void standardise(const EffortStandardizer& z, RowMatrix& rows) {
-  const Eigen::Map<const Eigen::RowVectorXf> mean(z.mean.data(), static_cast<Eigen::Index>(z.mean.size()));
-  const Eigen::Map<const Eigen::RowVectorXf> scale(z.scale.data(), static_cast<Eigen::Index>(z.scale.size()));
-  rows = ((rows.rowwise() - mean).array().rowwise() * scale.array()).matrix();
+Status model_plan(const EffortModel& model, FeaturePlan& plan) {
+  const Span<const std::int32_t> features = model.input_features();
+  std::vector<int> indices(features.begin(), features.end());
+  return plan.build(Span<const int>(indices.data(), indices.size()));
 }
 
-using RowMap = Eigen::Map<RowMatrix>;
-using ConstRowMap = Eigen::Map<const RowMatrix>;
+// Dot products in a fixed order: 8 interleaved partial sums (lane l takes q = l mod 8, in
+// order), then ((l0 + l4) + (l1 + l5)) + ((l2 + l6) + (l3 + l7)) + the tail. No reduction is
+// reassociated, so the SSE2 and AVX2 builds of the kernel below give the same bits, and a
+// vector's result never depends on how many vectors one call processes.
+inline float reduce_lanes(const float* lane, float tail) {
+  return ((lane[0] + lane[4]) + (lane[1] + lane[5])) + ((lane[2] + lane[6]) + (lane[3] + lane[7])) + tail;
+}
+
+inline float sigmoid(float x) {
+  return 1.f / (1.f + std::exp(-x));
+}
+
+// Sum of K_f over the factors: the width of a vector in the expanded layout, where factor f's
+// inputs are contiguous (in factor_inputs() order) after those of the factors before it.
+std::size_t expanded_width(const EffortModel& model) {
+  std::size_t width = 0;
+  for (int f = 0; f < kEffortFactorCount; ++f) width += model.factor_inputs(static_cast<EffortFactor>(f)).size();
+  return width;
+}
+
+// For each expanded position, its index into the U inputs.
+std::vector<std::int32_t> expanded_inputs(const EffortModel& model) {
+  std::vector<std::int32_t> out;
+  for (int f = 0; f < kEffortFactorCount; ++f) {
+    const Span<const std::int32_t> inputs = model.factor_inputs(static_cast<EffortFactor>(f));
+    out.insert(out.end(), inputs.begin(), inputs.end());
+  }
+  return out;
+}
+
+// sigmoid(w_g . x + b_g) for G consecutive hidden units (rows of w, k floats each): x is read
+// once for all of them. Lane l of unit g accumulates x[q] w_g[q] for q = l mod 8 in order; the
+// three builds below differ only in how many lanes one instruction moves.
+#define LABANSEG_HIDDEN_FINISH()                                                          \
+  for (int g = 0; g < G; ++g) {                                                         \
+    const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k);    \
+    float tail = 0.f;                                                                   \
+    for (int t = q; t < k; ++t) tail += x[t] * wg[t];                                   \
+    hidden[g] = sigmoid(reduce_lanes(lane[g], tail) + b[g]);                            \
+  }
+
+#if defined(LABANSEG_X86_KERNELS)
+template <int G>
+inline void hidden_units_sse(const float* x, const float* w, int k, const float* b, float* hidden) {
+  __m128 lo[G], hi[G];
+  for (int g = 0; g < G; ++g) lo[g] = hi[g] = _mm_setzero_ps();
+  int q = 0;
+  for (; q + 8 <= k; q += 8) {
+    const __m128 xl = _mm_loadu_ps(x + q), xh = _mm_loadu_ps(x + q + 4);
+    for (int g = 0; g < G; ++g) {
+      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
+      lo[g] = _mm_add_ps(lo[g], _mm_mul_ps(xl, _mm_loadu_ps(wg)));
+      hi[g] = _mm_add_ps(hi[g], _mm_mul_ps(xh, _mm_loadu_ps(wg + 4)));
+    }
+  }
+  float lane[G][8];
+  for (int g = 0; g < G; ++g) _mm_storeu_ps(lane[g], lo[g]), _mm_storeu_ps(lane[g] + 4, hi[g]);
+  LABANSEG_HIDDEN_FINISH()
+}
+
+// AVX2 without FMA: a multiply and an add per lane, the same bits as the SSE2 build.
+template <int G>
+__attribute__((target("avx2"))) inline void hidden_units_avx2(const float* x, const float* w, int k, const float* b,
+                                                              float* hidden) {
+  __m256 acc[G];
+  for (int g = 0; g < G; ++g) acc[g] = _mm256_setzero_ps();
+  int q = 0;
+  for (; q + 8 <= k; q += 8) {
+    const __m256 xv = _mm256_loadu_ps(x + q);
+    for (int g = 0; g < G; ++g) {
+      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
+      acc[g] = _mm256_add_ps(acc[g], _mm256_mul_ps(xv, _mm256_loadu_ps(wg)));
+    }
+  }
+  float lane[G][8];
+  for (int g = 0; g < G; ++g) _mm256_storeu_ps(lane[g], acc[g]);
+  LABANSEG_HIDDEN_FINISH()
+}
+#endif
+
+template <int G>
+inline void hidden_units_scalar(const float* x, const float* w, int k, const float* b, float* hidden) {
+  float lane[G][8] = {};
+  int q = 0;
+  for (; q + 8 <= k; q += 8) {
+    for (int g = 0; g < G; ++g) {
+      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
+      for (int l = 0; l < 8; ++l) lane[g][l] += x[q + l] * wg[l];
+    }
+  }
+  LABANSEG_HIDDEN_FINISH()
+}
+
+// The 12 outputs of classifier `shift` for one standardised vector `x` in the expanded layout;
+// `hidden` holds max H_f floats. The one kernel of evaluate_shift_rows() and the ensemble.
+#define LABANSEG_CLASSIFY_BODY(UNITS)                                                                   \
+  for (int f = 0; f < kEffortFactorCount; ++f) {                                                      \
+    const EffortNetView net = model.net(static_cast<EffortFactor>(f), shift);                         \
+    const int k = net.inputs;                                                                         \
+    const float* w1 = net.w1.data();                                                                  \
+    const float* b1 = net.b1.data();                                                                  \
+    const std::size_t row = static_cast<std::size_t>(k);                                              \
+    int h = 0;                                                                                        \
+    for (; h + 3 <= net.hidden; h += 3) UNITS<3>(x, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden + h); \
+    for (; h + 2 <= net.hidden; h += 2) UNITS<2>(x, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden + h); \
+    for (; h < net.hidden; ++h) UNITS<1>(x, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden + h);         \
+    float* o = out12 + f * kEffortElementCount;                                                       \
+    for (int e = 0; e < kEffortElementCount; ++e) {                                                   \
+      const float* w2 = net.w2.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(net.hidden); \
+      float acc = net.b2[static_cast<std::size_t>(e)];                                                \
+      for (int j = 0; j < net.hidden; ++j) acc += hidden[j] * w2[j];                                  \
+      o[e] = sigmoid(acc);                                                                            \
+    }                                                                                                 \
+    x += k;                                                                                           \
+  }
+
+using ClassifyFn = void (*)(const EffortModel&, int, const float*, float*, float*);
+
+[[maybe_unused]] void classify_scalar(const EffortModel& model, int shift, const float* x, float* out12,
+                                      float* hidden) {
+  LABANSEG_CLASSIFY_BODY(hidden_units_scalar)
+}
+
+#if defined(LABANSEG_X86_KERNELS)
+void classify_sse(const EffortModel& model, int shift, const float* x, float* out12, float* hidden) {
+  LABANSEG_CLASSIFY_BODY(hidden_units_sse)
+}
+__attribute__((target("avx2"))) void classify_avx2(const EffortModel& model, int shift, const float* x, float* out12,
+                                                   float* hidden) {
+  LABANSEG_CLASSIFY_BODY(hidden_units_avx2)
+}
+#endif
+
+ClassifyFn pick_classify() {
+#if defined(LABANSEG_X86_KERNELS)
+  if (__builtin_cpu_supports("avx2")) return classify_avx2;
+  return classify_sse;
+#else
+  return classify_scalar;
+#endif
+}
+
+void classify_expanded(const EffortModel& model, int shift, const float* x, float* out12, float* hidden) {
+  static const ClassifyFn fn = pick_classify();
+  fn(model, shift, x, out12, hidden);
+}
+
+std::size_t max_hidden(const EffortModel& model) {
+  std::size_t h = 0;
+  for (int f = 0; f < kEffortFactorCount; ++f)
+    h = std::max(h, static_cast<std::size_t>(model.hidden_count(static_cast<EffortFactor>(f))));
+  return h;
+}
 
 }  // namespace
 
 std::size_t shift_rows_scratch_size(const EffortModel& model, int count) {
   if (model.empty() || count < 1) return 0;
-  std::size_t max_k = 0, max_h = 0;
-  for (int f = 0; f < kEffortFactorCount; ++f) {
-    const EffortFactor factor = static_cast<EffortFactor>(f);
-    max_k = std::max(max_k, model.factor_inputs(factor).size());
-    max_h = std::max(max_h, static_cast<std::size_t>(model.hidden_count(factor)));
-  }
-  return static_cast<std::size_t>(count) * (max_k + max_h);
+  return expanded_width(model) + max_hidden(model);  // one vector at a time, whatever `count`
 }
 
 Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float> rows,
@@ -117,35 +280,15 @@ Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float
     const std::int32_t r = row_index[static_cast<std::size_t>(c) * index_stride];
     if (r < 0 || static_cast<std::size_t>(r) >= row_count) return Status::kInvalidArgument;
   }
-  std::size_t max_k = 0;
-  for (int f = 0; f < kEffortFactorCount; ++f) {
-    max_k = std::max(max_k, model.factor_inputs(static_cast<EffortFactor>(f)).size());
-  }
-  for (int f = 0; f < kEffortFactorCount; ++f) {
-    const EffortFactor factor = static_cast<EffortFactor>(f);
-    const Span<const std::int32_t> inputs = model.factor_inputs(factor);
-    const EffortNetView net = model.net(factor, shift);
-    const int k = net.inputs;
-    RowMap gathered(scratch.data(), count, k);
-    for (int c = 0; c < count; ++c) {
-      const float* src = rows.data() + static_cast<std::size_t>(row_index[static_cast<std::size_t>(c) * index_stride]) * u;
-      float* dst = gathered.row(c).data();
-      for (int q = 0; q < k; ++q) dst[q] = src[inputs[static_cast<std::size_t>(q)]];
+  float* x = scratch.data();
+  float* hidden = scratch.data() + expanded_width(model);
+  for (int c = 0; c < count; ++c) {
+    const float* src = rows.data() + static_cast<std::size_t>(row_index[static_cast<std::size_t>(c) * index_stride]) * u;
+    float* dst = x;
+    for (int f = 0; f < kEffortFactorCount; ++f) {
+      for (std::int32_t q : model.factor_inputs(static_cast<EffortFactor>(f))) *dst++ = src[q];
     }
-    RowMap hidden(scratch.data() + static_cast<std::size_t>(count) * max_k, count, net.hidden);
-    const ConstRowMap w1(net.w1.data(), net.hidden, k);
-    const Eigen::Map<const Eigen::RowVectorXf> b1(net.b1.data(), net.hidden);
-    const ConstRowMap w2(net.w2.data(), kEffortElementCount, net.hidden);
-    hidden.noalias() = gathered.lazyProduct(w1.transpose());
-    hidden.rowwise() += b1;
-    hidden = (1.f / (1.f + (-hidden.array()).exp())).matrix();
-    for (int c = 0; c < count; ++c) {
-      float* o = out.data() + static_cast<std::size_t>(c) * kEffortOutputCount + f * kEffortElementCount;
-      for (int e = 0; e < kEffortElementCount; ++e) {
-        const float acc = net.b2[static_cast<std::size_t>(e)] + hidden.row(c).dot(w2.row(e));
-        o[e] = 1.f / (1.f + std::exp(-acc));
-      }
-    }
+    classify_expanded(model, shift, x, out.data() + static_cast<std::size_t>(c) * kEffortOutputCount, hidden);
   }
   return Status::kOk;
 }
@@ -194,15 +337,40 @@ float ensemble_label_agreement(Span<const float> outputs, int shift_count, Span<
   return static_cast<float>(agree) / static_cast<float>(shift_count * kEffortFactorCount);
 }
 
+namespace {
+
+// candidate_standardizer() with the features computed by `threads` threads, each on its own
+// contiguous share of the candidates (the same numbers for every thread count).
+Status candidate_standardizer_threads(const EffortModel& model, const FeatureBank& bank,
+                                      Span<const CandidateSpan> candidates, int threads, EffortStandardizer& out) {
+  if (model.empty() || candidates.empty() || threads < 1) return Status::kInvalidArgument;
+  FeaturePlan plan;
+  Status s = model_plan(model, plan);
+  if (s != Status::kOk) return s;
+  const std::size_t u = plan.size(), n = candidates.size();
+  std::vector<float, detail::LargePageAllocator<float>> features(n * u);
+  const std::size_t parts = std::min(n, static_cast<std::size_t>(threads));
+  std::vector<Status> status(parts, Status::kOk);
+  auto work = [&](std::size_t t) {
+    const std::size_t c0 = n * t / parts, c1 = n * (t + 1) / parts;
+    status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
+                               features.data() + c0 * u);
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& th : pool) th.join();
+  for (Status st : status) {
+    if (st != Status::kOk) return st;
+  }
+  return out.compute(Span<const float>(features.data(), features.size()), static_cast<int>(n), model.input_count());
+}
+
+}  // namespace
+
 Status candidate_standardizer(const EffortModel& model, const FeatureBank& bank,
                               Span<const CandidateSpan> candidates, EffortStandardizer& out) {
-  if (model.empty() || candidates.empty()) return Status::kInvalidArgument;
-  std::vector<CandidateSpan> ranges(candidates.begin(), candidates.end());
-  RowMatrix features;
-  const Status s = range_features(model, bank, ranges, 1, features);
-  if (s != Status::kOk) return s;
-  return out.compute(Span<const float>(features.data(), static_cast<std::size_t>(features.size())),
-                     static_cast<int>(ranges.size()), model.input_count());
+  return candidate_standardizer_threads(model, bank, candidates, 1, out);
 }
 
 Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank,
@@ -226,43 +394,62 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
       options.standardization == EnsembleStandardization::kCandidates ||
       (options.standardization == EnsembleStandardization::kModelDefault &&
        model.standardization() == EffortStandardization::kPerGroup);
-  Status status = over_candidates ? candidate_standardizer(model, bank, candidates, z)
+  Status status = over_candidates ? candidate_standardizer_threads(model, bank, candidates, options.threads, z)
                                   : z.set(model.training_mean(), model.training_std());
   if (status != Status::kOk) return status;
 
-  const RangeTable table = collect_ranges(candidates, s);
-  RowMatrix features;
-  status = range_features(model, bank, table.ranges, options.threads, features);
-  if (status != Status::kOk) return status;
-  standardise(z, features);
+  // Features in the expanded layout (each factor's inputs contiguous, so the nets read them
+  // without a gather), standardised with z's statistics of the same inputs.
+  const std::vector<std::int32_t> expanded = expanded_inputs(model);
+  FeaturePlan plan;
+  EffortStandardizer ez;
+  {
+    std::vector<int> indices;
+    for (std::int32_t q : expanded) {
+      indices.push_back(model.input_features()[static_cast<std::size_t>(q)]);
+      ez.mean.push_back(z.mean[static_cast<std::size_t>(q)]);
+      ez.scale.push_back(z.scale[static_cast<std::size_t>(q)]);
+    }
+    status = plan.build(Span<const int>(indices.data(), indices.size()));
+    if (status != Status::kOk) return status;
+  }
 
+  // Blocks of candidates: a block's distinct ranges -> features, standardised -> every
+  // classifier -> Eq. 1-2, so the feature matrix of all ranges is never materialised. Every
+  // number depends only on its own range and candidate, so neither the block size (which
+  // follows the thread count, for balance) nor the thread count changes any result.
   const int shifts = model.shift_count();
-  const std::size_t chunk = static_cast<std::size_t>(options.chunk_candidates);
+  const std::size_t threads = static_cast<std::size_t>(options.threads);
+  const std::size_t chunk = std::min(static_cast<std::size_t>(options.chunk_candidates),
+                                     std::max<std::size_t>(4, (n + 8 * threads - 1) / (8 * threads)));
   const std::size_t chunks = (n + chunk - 1) / chunk;
-  const Span<const float> rows(features.data(), static_cast<std::size_t>(features.size()));
-  std::vector<Status> worker_status(static_cast<std::size_t>(options.threads), Status::kOk);
+  const std::size_t u = plan.size();
+  std::vector<Status> worker_status(threads, Status::kOk);
   auto work = [&](int t) {
-    std::vector<float> scratch(shift_rows_scratch_size(model, options.chunk_candidates));
-    std::vector<float> output12;  // chunk x 12, one shift
-    std::vector<float> all;       // chunk x shifts x 12
-    for (std::size_t q = static_cast<std::size_t>(t); q < chunks; q += static_cast<std::size_t>(options.threads)) {
+    ChunkRanges table;
+    // The block's ranges x width, standardised; grows, and is reused by the worker's blocks.
+    std::vector<float, detail::LargePageAllocator<float>> features;
+    std::vector<float> hidden(max_hidden(model));
+    std::vector<float> all;  // chunk x shifts x 12
+    for (std::size_t q = static_cast<std::size_t>(t); q < chunks; q += threads) {
       const std::size_t c0 = q * chunk, c1 = std::min(n, c0 + chunk);
       const int m = static_cast<int>(c1 - c0);
+      collect_chunk_ranges(Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), s, table);
+      if (features.size() < table.ranges.size() * u) features.resize(table.ranges.size() * u);
+      const Status st = range_features(plan, bank, Span<const CandidateSpan>(table.ranges), &ez, features.data());
+      if (st != Status::kOk) {
+        worker_status[static_cast<std::size_t>(t)] = st;
+        return;
+      }
       const std::size_t per_candidate = static_cast<std::size_t>(shifts) * kEffortOutputCount;
-      all.assign(static_cast<std::size_t>(m) * per_candidate, 0.f);
-      output12.resize(static_cast<std::size_t>(m) * kEffortOutputCount);
+      all.resize(static_cast<std::size_t>(m) * per_candidate);
       for (int k = 0; k < shifts; ++k) {
-        const Status st = evaluate_shift_rows(
-            model, k, rows, &table.row_of[c0 * static_cast<std::size_t>(shifts) + static_cast<std::size_t>(k)],
-            static_cast<std::size_t>(shifts), m, Span<float>(output12), Span<float>(scratch));
-        if (st != Status::kOk) {
-          worker_status[static_cast<std::size_t>(t)] = st;
-          return;
-        }
         for (int c = 0; c < m; ++c) {
-          std::copy(&output12[static_cast<std::size_t>(c) * kEffortOutputCount],
-                    &output12[static_cast<std::size_t>(c + 1) * kEffortOutputCount],
-                    &all[static_cast<std::size_t>(c) * per_candidate + static_cast<std::size_t>(k) * kEffortOutputCount]);
+          const std::size_t row = static_cast<std::size_t>(
+              table.row_of[static_cast<std::size_t>(c) * static_cast<std::size_t>(shifts) + static_cast<std::size_t>(k)]);
+          classify_expanded(model, k, features.data() + row * u,
+                            &all[static_cast<std::size_t>(c) * per_candidate + static_cast<std::size_t>(k) * kEffortOutputCount],
+                            hidden.data());
         }
       }
       for (int c = 0; c < m; ++c) {

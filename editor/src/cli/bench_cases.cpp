@@ -77,15 +77,17 @@ void bench_segmentation(const std::function<bool(const char*)>& wanted) {
   if (wanted("pruned_segmentation")) {
     LmaOptions options;
     options.search = SearchMode::kPruned;
-    options.threads = 1;
+    // The target is on 2 cores: 2 threads (fewer on a 1-core machine).
+    const int pruned_threads = static_cast<int>(std::min(2u, threads));
+    options.threads = pruned_threads;
     std::size_t boundaries = 0, candidates = 0;
     const double ms = median_ms(7, [&] {
       const LmaLimbAnalysis a = analyse_limb_lma(model, frames, Limb::kRightArm, options);
       boundaries = a.candidate_frames.size();
       candidates = a.candidates.size();
     });
-    std::printf("  pruned: %zu candidate boundaries, %zu candidate segments, 1 thread (paper: 63 boundaries, 20.2 s)\n",
-                boundaries, candidates);
+    std::printf("  pruned: %zu candidate boundaries, %zu candidate segments, %d thread(s) (paper: 63 boundaries, 20.2 s)\n",
+                boundaries, candidates, pruned_threads);
     print_case("pruned_segmentation (one arm)", ms, "ms", 20.0);
   }
 }

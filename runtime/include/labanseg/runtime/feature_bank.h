@@ -30,11 +30,13 @@
 // Thread safety: a prepared bank is immutable; evaluate() may run concurrently.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "labanseg/runtime/large_page_allocator.h"
 #include "labanseg/runtime/limb.h"
 #include "labanseg/runtime/span.h"
 #include "labanseg/runtime/status.h"
@@ -107,6 +109,31 @@ const char* feature_component_name(FeatureComponent component);
 const char* feature_weighting_name(FeatureWeighting weighting);
 const char* feature_reduction_name(FeatureReduction reduction);
 
+// A fixed list of bank features grouped once for repeated evaluation (the segmentation search
+// evaluates the same few hundred features on tens of thousands of ranges): the features of one
+// signal channel share its prefix-sum lookups, the extrema of one window share its block
+// arithmetic, the squared-distance features of one point share their moments. Built once per
+// model (allocates); FeatureBank::evaluate_plan() then writes bitwise the values that
+// evaluate_selected() writes for the same list. Immutable after build(); thread-safe to share.
+class FeaturePlan {
+ public:
+  // Groups `feature_indices` (bank indices, any order, repeats allowed): out[k] of
+  // evaluate_plan() is feature feature_indices[k]. kInvalidArgument (plan left empty) for an
+  // index out of range.
+  Status build(Span<const int> feature_indices);
+  // How many values evaluate_plan() writes (feature_indices.size() of build()).
+  std::size_t size() const { return size_; }
+
+ private:
+  friend class FeatureBank;
+  // Encoded groups, laid out by feature_bank.cpp ([SECTION] Evaluation plans).
+  std::vector<std::int32_t> moments_;  // per channel: its weighted moments
+  std::vector<std::int32_t> extrema_;  // per window: channel maxima/minima
+  std::vector<std::int32_t> points_;   // per point: range-dependent features
+  std::vector<std::int32_t> copies_;   // (from, to) output pairs of repeated indices
+  std::size_t size_ = 0;
+};
+
 class FeatureBank {
  public:
   // Refused above these (prepare() returns kInvalidArgument): 15 minutes at 30 Hz (about
@@ -149,6 +176,11 @@ class FeatureBank {
   Status evaluate_selected(int first, int last, Span<const int> feature_indices,
                            Span<float> out) const;
 
+  // The features of `plan` for [first, last] into `out` (size plan.size()), bitwise equal to
+  // evaluate_selected() with the plan's indices and several times faster. Same failure modes
+  // as evaluate() (kInvalidArgument also for out.size() != plan.size()). No allocation.
+  Status evaluate_plan(int first, int last, const FeaturePlan& plan, Span<float> out) const;
+
   int frame_count() const { return frame_count_; }
   int pad_frames() const { return pad_frames_; }
 
@@ -157,14 +189,16 @@ class FeatureBank {
 
   int frame_count_ = 0;
   int pad_frames_ = 0;
-  // Implementation state, laid out by feature_bank.cpp (see runtime/src/feature_bank_*.h):
-  std::vector<double> storage_;  // range-extremum tables, frame-major
-  std::vector<double> sums_;     // prefix sums of signals, t*signals, squares, cross moments
+  // Implementation state, laid out by feature_bank.cpp (see runtime/src/feature_bank_*.h). The
+  // big tables use huge pages where the system offers them (large_page_allocator.h).
+  using Table = std::vector<double, detail::LargePageAllocator<double>>;
+  Table storage_;                // range-extremum tables, frame-major
+  Table sums_;                   // prefix sums of signals, t*signals, squares, cross moments
   std::vector<double> points_;   // per padded frame, the 8 points' positions (units)
   std::vector<double> offsets_;  // per signal channel, the value subtracted before summing
   // Scratch of prepare(), kept so that re-preparing does not allocate.
   std::vector<LimbFrame> padded_;
-  std::vector<double> values_;  // per padded frame, every channel's value
+  Table values_;                // per padded frame, every channel's value
   std::vector<double> signal_scratch_;
 };
 

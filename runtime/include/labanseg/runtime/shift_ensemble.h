@@ -6,10 +6,12 @@
 // deviation d(a, b) = mean over (i, j) of |m - x_ij|_1. Low deviation = the classifiers agree =
 // the paper's evidence that [a, b] is a whole motion.
 //
-// Cost. The features of a frame range are computed once however many classifiers read it; the
-// candidates are processed in chunks, and within a chunk each classifier runs as one batched
-// matrix product over the chunk (Eigen, private to the runtime). Work is split over
-// `threads` threads by chunk; results do not depend on the thread count.
+// Cost. The candidates are processed in blocks: a block's distinct frame ranges (the features
+// of a range are computed once however many of the block's classifiers read it, through one
+// FeaturePlan of the model's inputs), standardised, then every classifier over the block, then
+// Eq. 1-2; the block's feature matrix is a worker's reused scratch, the whole take's is never
+// built. Work is split over `threads` threads by block; every number depends only on its own
+// range and candidate, so results do not depend on the thread count or the block size.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +48,9 @@ enum class EnsembleStandardization {
 struct EnsembleOptions {
   EnsembleStandardization standardization = EnsembleStandardization::kModelDefault;
   int threads = 1;              // >= 1
-  int chunk_candidates = 2048;  // candidates per batched chunk
+  // Most candidates per block (fewer when that balances the threads better); a block's
+  // scratch is at most this x (2s+1)^2 ranges x the model's inputs floats.
+  int chunk_candidates = 1024;
 };
 
 // Evaluates every candidate of one limb track. `bank` must be prepared with
@@ -65,13 +69,14 @@ Status candidate_standardizer(const EffortModel& model, const FeatureBank& bank,
 // The two steps the offline evaluation above and the causal stream segmenter
 // (stream_segmenter.h) share, so that both compute the same numbers. Neither allocates.
 
-// Floats of scratch evaluate_shift_rows() needs for `count` vectors (0 for an empty model).
+// Floats of scratch evaluate_shift_rows() needs for `count` vectors (0 for an empty model or
+// count < 1; the same for every count >= 1).
 std::size_t shift_rows_scratch_size(const EffortModel& model, int count);
 
 // Classifier `shift` on `count` standardised input vectors: vector c is row
 // row_index[c * index_stride] of `rows` (row-major, U = model.input_count() floats a row).
-// Writes out[c * 12 + 3 * factor + element]. Products are Eigen's coefficient-based kernels over
-// `scratch`, so a vector's outputs do not depend on `count`. kInvalidArgument for a bad shift,
+// Writes out[c * 12 + 3 * factor + element]. One vector at a time with a fixed summation order
+// (8 interleaved partial sums), so a vector's outputs do not depend on `count`. kInvalidArgument for a bad shift,
 // a row index outside `rows` or a wrong-sized `out`; kBufferTooSmall for short scratch.
 Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float> rows,
                            const std::int32_t* row_index, std::size_t index_stride, int count,

@@ -1,0 +1,172 @@
+// The fast paths of the segmentation search against the plain ones on real data (CMU 86_01's
+// right arm and the default model): FeaturePlan/evaluate_plan() against evaluate_selected() and
+// evaluate(), and the blocked shift ensemble against Eq. 1-2 evaluated classifier by classifier
+// with EffortModel::evaluate(); results independent of threads and block size.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "labanseg/authoring/effort_model_builder.h"
+#include "labanseg/authoring/limb_signals.h"
+#include "labanseg/authoring/take_loader.h"
+#include "labanseg/authoring/take_roles.h"
+#include "labanseg/runtime/feature_bank.h"
+#include "labanseg/runtime/shift_ensemble.h"
+#include "test_data.h"
+
+using namespace labanseg;
+
+namespace {
+
+std::vector<LimbFrame> arm_86_01() {
+  const Take take = load_take(test::data_path("cmu86/86_01.amc"));
+  const BodyTracks tracks = make_body_tracks(take, take_roles(take));
+  return limb_frames(tracks, Limb::kRightArm);
+}
+
+bool close(float a, float b, float relative) {
+  return std::fabs(a - b) <= relative * std::max(1.f, std::max(std::fabs(a), std::fabs(b)));
+}
+
+}  // namespace
+
+TEST_CASE("evaluate_plan equals evaluate_selected and evaluate on 86_01") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::vector<LimbFrame> frames = arm_86_01();
+  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  FeatureBank bank;
+  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), 5) == Status::kOk);
+  const int n = bank.frame_count();
+  REQUIRE(n > 1000);
+
+  // Feature lists: the model's inputs, every feature, an unordered subset with repeats.
+  std::vector<std::vector<int>> lists;
+  lists.emplace_back(model.input_features().begin(), model.input_features().end());
+  lists.emplace_back(static_cast<std::size_t>(FeatureBank::feature_count()));
+  for (int i = 0; i < FeatureBank::feature_count(); ++i) lists.back()[static_cast<std::size_t>(i)] = i;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> any(0, FeatureBank::feature_count() - 1);
+  lists.emplace_back();
+  for (int i = 0; i < 500; ++i) lists.back().push_back(any(rng));
+  lists.back().push_back(lists.back().front());
+
+  // Ranges: short and long, at the padded ends and inside, the 11 x 11 grid of one candidate.
+  std::vector<std::pair<int, int>> ranges = {{-5, -4}, {-5, 30}, {0, 1}, {n - 2, n + 4}, {n - 120, n - 1}};
+  std::uniform_int_distribution<int> start(-5, n - 130), length(1, 125);
+  for (int k = 0; k < 150; ++k) {
+    const int f = start(rng);
+    ranges.push_back({f, f + length(rng)});
+  }
+  for (int i = -5; i <= 5; ++i) {
+    for (int j = -5; j <= 5; ++j) ranges.push_back({400 + i, 460 + j});
+  }
+
+  std::vector<float> all(static_cast<std::size_t>(FeatureBank::feature_count()));
+  int compared = 0, exact = 0, within = 0;
+  for (const std::vector<int>& list : lists) {
+    FeaturePlan plan;
+    REQUIRE(plan.build(Span<const int>(list.data(), list.size())) == Status::kOk);
+    REQUIRE(plan.size() == list.size());
+    std::vector<float> fast(list.size()), plain(list.size());
+    for (const auto& r : ranges) {
+      REQUIRE(bank.evaluate_plan(r.first, r.second, plan, Span<float>(fast)) == Status::kOk);
+      REQUIRE(bank.evaluate_selected(r.first, r.second, Span<const int>(list.data(), list.size()),
+                                     Span<float>(plain)) == Status::kOk);
+      REQUIRE(bank.evaluate(r.first, r.second, Span<float>(all)) == Status::kOk);
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        ++compared;
+        REQUIRE(std::isfinite(fast[k]));
+        exact += fast[k] == plain[k] ? 1 : 0;
+        const float reference = all[static_cast<std::size_t>(list[k])];
+        within += close(fast[k], reference, 1e-5f) && close(fast[k], plain[k], 1e-5f) ? 1 : 0;
+      }
+    }
+  }
+  MESSAGE(compared << " values: " << exact << " bitwise equal to evaluate_selected, " << within
+                   << " within 1e-5 relative of evaluate and evaluate_selected");
+  CHECK(within == compared);
+  CHECK(exact == compared);  // the same arithmetic, grouped
+
+  // Failure modes: a bad index, a wrong-sized output, a range beyond the padding.
+  FeaturePlan plan;
+  const std::vector<int> bad = {3, FeatureBank::feature_count()};
+  CHECK(plan.build(Span<const int>(bad.data(), bad.size())) == Status::kInvalidArgument);
+  CHECK(plan.size() == 0);
+  const std::vector<int> good = {3, 4};
+  REQUIRE(plan.build(Span<const int>(good.data(), good.size())) == Status::kOk);
+  std::vector<float> one(1), two(2);
+  CHECK(bank.evaluate_plan(0, 10, plan, Span<float>(one)) == Status::kInvalidArgument);
+  CHECK(bank.evaluate_plan(-6, 10, plan, Span<float>(two)) == Status::kInvalidArgument);
+  CHECK(bank.evaluate_plan(3, 3, plan, Span<float>(two)) == Status::kInvalidArgument);
+}
+
+TEST_CASE("the blocked shift ensemble equals Eq. 1-2 classifier by classifier on 86_01") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  std::vector<LimbFrame> frames = arm_86_01();
+  frames.resize(900);
+  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  const int s = model.max_shift();
+  FeatureBank bank;
+  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), s) == Status::kOk);
+  std::vector<CandidateSpan> candidates;
+  for (int a = 0; a + 20 <= 900; a += 37) {
+    for (int len = 20; len <= 100 && a + len <= 900; len += 9) candidates.push_back({a, a + len - 1});
+  }
+  candidates.push_back({300, 319});
+  candidates.push_back({301, 319});  // overlapping ranges with the previous one
+  const Span<const CandidateSpan> span(candidates.data(), candidates.size());
+
+  EnsembleOptions options;
+  options.standardization = EnsembleStandardization::kCandidates;
+  EnsembleResult result;
+  REQUIRE(evaluate_shift_ensemble(model, bank, span, options, result) == Status::kOk);
+  // Independent of threads and block size, bit for bit.
+  for (const auto& [threads, chunk] : std::vector<std::pair<int, int>>{{2, 1024}, {1, 1}, {2, 7}, {3, 64}}) {
+    EnsembleOptions other = options;
+    other.threads = threads;
+    other.chunk_candidates = chunk;
+    EnsembleResult r;
+    REQUIRE(evaluate_shift_ensemble(model, bank, span, other, r) == Status::kOk);
+    CHECK(r.deviation == result.deviation);
+    CHECK(r.mean_outputs == result.mean_outputs);
+    CHECK(r.unshifted == result.unshifted);
+    CHECK(r.label_agreement == result.label_agreement);
+  }
+
+  // The reference: every classifier on its own range, evaluate_selected + EffortModel::evaluate.
+  EffortStandardizer z;
+  REQUIRE(candidate_standardizer(model, bank, span, z) == Status::kOk);
+  std::vector<int> idx(model.input_features().begin(), model.input_features().end());
+  std::vector<float> x(idx.size()), out12(12), scratch(model.scratch_size(1));
+  float worst = 0.f;
+  for (std::size_t c = 0; c < candidates.size(); c += 5) {
+    std::vector<float> outputs;
+    for (int i = -s; i <= s; ++i) {
+      for (int j = -s; j <= s; ++j) {
+        REQUIRE(bank.evaluate_selected(candidates[c].first + i, candidates[c].last + j,
+                                       Span<const int>(idx.data(), idx.size()), Span<float>(x)) == Status::kOk);
+        REQUIRE(z.apply(Span<float>(x), 1) == Status::kOk);
+        REQUIRE(model.evaluate(effort_shift_index(i, j, s), Span<const float>(x), Span<float>(out12),
+                               Span<float>(scratch)) == Status::kOk);
+        outputs.insert(outputs.end(), out12.begin(), out12.end());
+        if (i == 0 && j == 0) {
+          for (int e = 0; e < 12; ++e) {
+            const float got = result.unshifted[c * 12 + static_cast<std::size_t>(e)];
+            worst = std::max(worst, std::fabs(got - out12[static_cast<std::size_t>(e)]));
+          }
+        }
+      }
+    }
+    std::vector<float> mean(12);
+    const float d = ensemble_deviation(Span<const float>(outputs), model.shift_count(), Span<float>(mean));
+    CHECK(close(result.deviation[c], d, 1e-5f));
+    for (int e = 0; e < 12; ++e) {
+      CHECK(close(result.mean_outputs[c * 12 + static_cast<std::size_t>(e)], mean[static_cast<std::size_t>(e)], 1e-5f));
+    }
+  }
+  MESSAGE("largest difference of an unshifted output from EffortModel::evaluate: " << worst);
+  CHECK(worst <= 1e-5f);
+}
