@@ -10,6 +10,7 @@
 #include "labanseg/authoring/limb_signals.h"
 #include "labanseg/authoring/lma_segmenter.h"
 #include "labanseg/authoring/segment_merge.h"
+#include "labanseg/authoring/track_gaps.h"
 
 namespace labanseg {
 
@@ -88,7 +89,8 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   // methods' own computation (method_lma.cpp: segment_limb = analyse_limb_lma(...).segments);
   // editor_document_test checks the merged row against SegmentationMethod::segment.
   if (lma_arms) {
-    const LmaOptions options = lma_options(out.params, 1);
+    LmaOptions options = lma_options(out.params, 1);
+    options.gaps = gap_spans(long_gaps(take.tracks));
     std::vector<LmaLimbAnalysis> analyses(arms.size());
     std::vector<std::exception_ptr> errors(arms.size());
     auto analyse = [&](std::size_t k) {
@@ -135,7 +137,8 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
         if (lma) {
           if (cancelled(cancel)) return ProposalSet{method, out.params, {}, {}, 0.0, 0};
           step("heatmap");
-          const LmaOptions options = lma_options(out.params, 1);
+          LmaOptions options = lma_options(out.params, 1);
+          options.gaps = gap_spans(long_gaps(take.tracks));
           if (method == "lma") {  // its own picture: the pair score over the arm's candidates (cached)
             std::vector<LmaLimbAnalysis> picture = lma_scored_analyses(input, p);
             if (!picture.empty()) {
@@ -155,6 +158,9 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
     // The merged row is the method's own output, exactly what `labanseg segment` gives.
     out.rows.push_back(ProposalRow{kRowMerged, m->segment(input, out.params)});
   }
+  // As `labanseg segment`: no proposal across a long gap of the take (track_gaps.h).
+  const std::vector<CandidateSpan> gaps = gap_spans(long_gaps(take.tracks));
+  for (ProposalRow& row : out.rows) drop_segments_in_gaps(row.segments, gaps);
   if (progress) progress(1.f, "done");
   out.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

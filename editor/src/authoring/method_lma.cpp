@@ -9,6 +9,7 @@
 #include "labanseg/authoring/lma_segmenter.h"
 #include "labanseg/authoring/pair_score.h"
 #include "labanseg/authoring/segment_merge.h"
+#include "labanseg/authoring/track_gaps.h"
 #include "lma_methods.h"
 #include "per_limb_method.h"
 
@@ -58,8 +59,9 @@ class LmaMethod : public PerLimbMethod {
     if (limb.input == nullptr || limb.input->effort_model == nullptr) {
       throw InputError("method " + name_ + " needs an Effort model (--model FILE)");
     }
-    return analyse_limb_lma(*limb.input->effort_model, limb.frames, limb.limb,
-                            lma_options(params, limb.input->threads));
+    LmaOptions options = lma_options(params, limb.input->threads);
+    if (limb.input->tracks != nullptr) options.gaps = gap_spans(long_gaps(*limb.input->tracks));
+    return analyse_limb_lma(*limb.input->effort_model, limb.frames, limb.limb, options);
   }
 
   std::string name_, description_;
@@ -256,6 +258,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     LmaOptions options = lma_options(params, input.threads);
     options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
     options.max_segment_frames = static_cast<int>(std::lround(param(params, "max_length_s") * 30.0));
+    options.gaps = gap_spans(long_gaps(tracks));  // no candidate across a long gap (track_gaps.h)
     const std::vector<Limb> limbs = selected_limbs(tracks, param(params, "limbs"), param(params, "arm"));
     const std::vector<double> body_speed = weights[static_cast<std::size_t>(PairTerm::kBodyDepth)] != 0.0
                                                ? whole_body_speed(tracks, limbs, options.speed_sigma_s)

@@ -15,6 +15,7 @@
 #include "labanseg/authoring/segments_file.h"
 #include "labanseg/authoring/take_loader.h"
 #include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/track_gaps.h"
 #include "labanseg/authoring/truth_csv.h"
 
 namespace labanseg::cli {
@@ -97,7 +98,18 @@ int run_segment(int argc, char** argv) {
     model = read_effort_model_file(effort_model_path(args.value("--model")));
     input.effort_model = &model;
   }
-  const std::vector<Segment> segments = method->segment(input, params);
+  // Long gaps: named on stderr, and no segment may have a frame inside one (track_gaps.h).
+  const std::vector<TrackGap> gaps = long_gaps(tracks);
+  for (const TrackGap& g : gaps) {
+    std::fprintf(stderr, "warning: %s: %s; no segment spans it\n", take_path.c_str(), describe_gap(g).c_str());
+  }
+  const std::vector<CandidateSpan> gap_frames = gap_spans(gaps);
+  std::vector<Segment> segments = method->segment(input, params);
+  const std::size_t dropped = drop_segments_in_gaps(segments, gap_frames);
+  if (dropped > 0) {
+    std::fprintf(stderr, "warning: %s: %zu segment(s) with frames inside a long gap dropped\n", take_path.c_str(),
+                 dropped);
+  }
   const SegmentsFile file = make_segments_file(take_path, tracks, method_name, params, segments);
   print_summary(file);
   if (args.has("--out")) {
@@ -111,7 +123,8 @@ int run_segment(int argc, char** argv) {
     if (method_name == "lma") {
       analyses = lma_scored_analyses(input, params);  // the band holds lma's pair score
     } else {
-      const LmaOptions options = lma_options(params, input.threads);
+      LmaOptions options = lma_options(params, input.threads);
+      options.gaps = gap_frames;
       for (Limb limb : selected_limbs(tracks, params.at("limbs"), params.at("arm"))) {
         analyses.push_back(analyse_limb_lma(model, limb_frames(tracks, limb), limb, options));
       }
