@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 
 #include "labanseg/authoring/evaluation.h"
 #include "labanseg/authoring/segmentation.h"
@@ -13,14 +14,25 @@
 
 using namespace labanseg;
 
-TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
-  LABANSEG_REQUIRE_SHARED_DATA();
+namespace {
+
+// The committed default model, or nothing (with a visible message) in a clone without it.
+std::optional<EffortModel> load_default_model() {
   const std::string model_path = test::source_path("assets/models/effort.lsm");
   if (!std::ifstream(model_path).good()) {
     MESSAGE("SKIPPED: no trained model at " << model_path);
-    return;
+    return std::nullopt;
   }
-  const EffortModel model = read_effort_model_file(model_path);
+  return read_effort_model_file(model_path);
+}
+
+}  // namespace
+
+TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::optional<EffortModel> default_model = load_default_model();
+  if (!default_model) return;
+  const EffortModel& model = *default_model;
   const std::vector<EvalTake> takes{load_eval_take(test::data_path("cmu86/86_01.amc"),
                                                    test::data_path("cmu86/86_01.motions.csv"))};
   MethodContext context;
@@ -57,12 +69,9 @@ TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
 
 TEST_CASE("lma: the shared instance's cache answers a decoder change exactly as a fresh instance") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  const std::string model_path = test::source_path("assets/models/effort.lsm");
-  if (!std::ifstream(model_path).good()) {
-    MESSAGE("SKIPPED: no trained model at " << model_path);
-    return;
-  }
-  const EffortModel model = read_effort_model_file(model_path);
+  const std::optional<EffortModel> default_model = load_default_model();
+  if (!default_model) return;
+  const EffortModel& model = *default_model;
   const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
   SegmentationInput input;
   input.take = &take.take;

@@ -1,5 +1,6 @@
 // compute_proposals (editor_document.h): a method's proposals per arm and merged, plus the
 // LMA heatmaps. Runs on the editor's worker thread; touches nothing but its arguments.
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <thread>
@@ -62,7 +63,9 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   input.take = &take.take;
   input.tracks = &take.tracks;
   input.effort_model = model;
-  input.threads = 1;
+  // The worker thread's limbs are analysed one after the other, each on every core (the UI
+  // thread only draws while it waits).
+  input.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   // Arms the method's own `arm` parameter keeps (0 both, 1 right, 2 left).
   const double arm_choice = out.params.count("arm") ? out.params.at("arm") : 0.0;
@@ -137,7 +140,7 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
         if (lma) {
           if (cancelled(cancel)) return ProposalSet{method, out.params, {}, {}, 0.0, 0};
           step("heatmap");
-          LmaOptions options = lma_options(out.params, 1);
+          LmaOptions options = lma_options(out.params, input.threads);
           options.gaps = gap_spans(long_gaps(take.tracks));
           if (method == "lma") {  // its own picture: the pair score over the arm's candidates (cached)
             std::vector<LmaLimbAnalysis> picture = lma_scored_analyses(input, p);
