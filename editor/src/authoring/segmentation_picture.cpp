@@ -155,7 +155,10 @@ void draw_spans(Canvas& canvas, const TimeAxis& axis, int frames, int y, const s
                 static_cast<std::uint8_t>(255 - (255 - color.g) * w),
                 static_cast<std::uint8_t>(255 - (255 - color.b) * w)};
     canvas.fill_rect(a, y + 3, std::max(a + 1, b), y + kRowPx - 4, c);
-    canvas.rect(a, y + 3, std::max(a + 1, b), y + kRowPx - 4, color);
+    // A darker outline, so that back-to-back segments (a shared boundary frame) show their cut.
+    const Rgb edge{static_cast<std::uint8_t>(color.r * 0.5), static_cast<std::uint8_t>(color.g * 0.5),
+                   static_cast<std::uint8_t>(color.b * 0.5)};
+    canvas.rect(a, y + 3, std::max(a + 1, b), y + kRowPx - 4, edge);
   }
 }
 
