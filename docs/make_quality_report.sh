@@ -12,7 +12,7 @@
 # Protocol (written into the report): an Effort model is trained without the actions the chains
 # are made of (Picking, Pointing, walking only: throwing and waving are held out); chains of the
 # held-out throwing and waving clips give exact motion-level truth. Every method and every
-# ablation variant is tuned (grid descent, the same budget for all) on the throwing chain and
+# ablation variant is tuned (grid descent and line sweeps, the same budget for all) on the throwing chain and
 # reported on the waving chain and on CMU 86_01 against 86_01.motions.csv.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,7 +21,7 @@ DATA="$(realpath "${2:-$ROOT/../shared/data}")"
 WORK="$(mktemp -d)"
 [ "${KEEP_WORK:-0}" = 1 ] || trap 'rm -rf "$WORK"' EXIT
 THREADS="${THREADS:-2}"
-EVALS="${MAX_EVALUATIONS:-30}"
+EVALS="${MAX_EVALUATIONS:-120}"  # descent + line sweeps (param_tuner.h), the same for every method
 START=$(date +%s)
 log() { echo "[$(($(date +%s) - START)) s] $*" >&2; }
 
@@ -62,6 +62,8 @@ VARIANTS=(
   "lma_deviation_score|lma|w_depth=0 w_effort_contrast=0 w_posture=0 w_deviation=1"
   "lma_rowcol_decoder|lma|decoder=0"
   "lma_no_activity_gate|lma|min_peak_speed=0"
+  "lma_body_depth|lma|w_body_depth=0.5"
+  "lma_long_segments|lma|max_length_s=6"
   "lma-paper|lma-paper|"
   "lma-paper_whole_body|lma-paper|limbs=4"
   "velocity|velocity|"
@@ -96,7 +98,7 @@ for v in "${VARIANTS[@]}"; do
 done
 
 # 4. Pair AUC of each pair-score term alone (no tuning involved: the AUC reads no decoder).
-TERMS=(depth single posture effort_change effort_contrast label_agreement deviation)
+TERMS=(depth single posture effort_change effort_contrast label_agreement deviation body_depth)
 for t in "${TERMS[@]}"; do
   kv=""
   for u in "${TERMS[@]}"; do kv="$kv w_$u=$([ "$u" = "$t" ] && echo 1 || echo 0)"; done
@@ -142,6 +144,6 @@ done
 
 # 7. The report.
 log "report"
-python3 "$ROOT/docs/quality_report.py" "$WORK" "$TRAIN_S" "$(($(date +%s) - START))" "${VARIANTS[@]}" \
+python3 "$ROOT/docs/quality_report.py" "$WORK" "$TRAIN_S" "$(($(date +%s) - START))" "$EVALS" "${VARIANTS[@]}" \
   >"$ROOT/docs/quality.md"
 log "wrote docs/quality.md"

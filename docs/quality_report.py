@@ -4,8 +4,8 @@ import json
 import os
 import sys
 
-work, train_s, total_s = sys.argv[1], sys.argv[2], sys.argv[3]
-variants = [v.split("|") for v in sys.argv[4:]]
+work, train_s, total_s, evals = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+variants = [v.split("|") for v in sys.argv[5:]]
 
 
 def load(name):
@@ -45,11 +45,12 @@ w("- **Effort model.** Trained for this report on the `perform-effort` clips of 
   "take at test time); every LMA run here standardises over the take's candidates (test-time standardisation)." % train_s)
 w("- **Dev truth.** `labanseg chain` of the first 16 throwing clips (seed 1) and the first 16 waving clips "
   "(seed 2): each clip's span is exact truth; holds 0.3-1.5 s and 0.5 s eased transitions between clips. "
-  "Real truth: CMU 86_01 against `86_01.motions.csv` (13 spans; 6 of them are longer than the 3.33 s the "
-  "LMA methods can produce, and gaps are unlabelled).")
-w("- **Tuned elsewhere.** Every method and every ablation variant is tuned by the same grid descent "
-  "(`labanseg tune --max-evaluations 30`) on the **throwing chain** and reported on the **waving chain** and "
-  "**86_01** (columns \"reported\"); the throwing-chain column is the score on the tuning take, for reference only.")
+  "Real truth: CMU 86_01 against `86_01.motions.csv` (13 spans; 6 of them are longer than the paper's "
+  "longest segment, 3.33 s, and gaps are unlabelled).")
+w("- **Tuned elsewhere.** Every method and every ablation variant is tuned by the same tuner, grid descent "
+  "then line sweeps across plateaus (param_tuner.h, `labanseg tune --max-evaluations %s`), on the "
+  "**throwing chain** and reported on the **waving chain** and **86_01** (columns \"reported\"); the "
+  "throwing-chain column is the score on the tuning take, for reference only." % evals)
 w("- **Pair AUC** (pair_auc.h): over every candidate pair a method scores, does its score predict that the pair "
   "matches a truth span (both ends within 0.5 s)? 0.5 = no information. It reads no decoder parameter.")
 w("")
@@ -70,6 +71,17 @@ for name, method, kv in variants:
         name, ("(" + kv + ")") if kv else "", sim(wav), sim(cmu), wav["similarity"] + cmu["similarity"],
         counts(wav), counts(cmu), fmt_auc(wav["pair_auc"]), fmt_auc(cmu["pair_auc"]), sim(thr),
         (tune_ms + eval_ms) / 1000.0))
+w("")
+# The reading, from the table itself: where `lma` stands against each other method per reported take.
+lma_s = {t: take_eval("lma", t)["similarity"] for t in ("waving", "86_01")}
+others = [name for name, method, kv in variants if not name.startswith("lma_") and name != "lma"]
+for take in ("waving", "86_01"):
+    above = [n for n in others if lma_s[take] > take_eval(n, take)["similarity"]]
+    below = [n for n in others if lma_s[take] <= take_eval(n, take)["similarity"]]
+    w("- On %s, `lma` (s = %.1f) is above %s%s." % (
+        "the waving chain" if take == "waving" else "86_01", lma_s[take],
+        ", ".join("`%s`" % n for n in above) if above else "no other method",
+        "; not above " + ", ".join("`%s`" % n for n in below) if below else ""))
 w("")
 w("Tuned parameters of each variant (from the throwing chain):")
 w("")
@@ -98,7 +110,8 @@ w("`lma` with one term's weight 1 and every other 0 (arms and legs, pruned searc
 w("")
 w("| term | throwing chain | waving chain | 86_01 |")
 w("|---|---|---|---|")
-for t in ["depth", "single", "posture", "effort_change", "effort_contrast", "label_agreement", "deviation"]:
+for t in ["depth", "single", "posture", "effort_change", "effort_contrast", "label_agreement", "deviation",
+          "body_depth"]:
     cells = [fmt_auc(take_eval("term_" + t, key)["pair_auc"]) for key in takes]
     w("| `%s` | %s |" % (t, " | ".join(cells)))
 w("")

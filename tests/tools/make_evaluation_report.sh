@@ -13,7 +13,7 @@
 #    The LMA methods use it everywhere below.
 # 2. Tuning takes: a synthetic sample made with another seed (`make-sample --seed 7`) and chain A
 #    (`labanseg chain` of 12 held-out throwing/waving clips, seed 1).
-# 3. `labanseg tune` of every method on both tuning takes together (grid descent, capped).
+# 3. `labanseg tune` of every method on both tuning takes together (grid descent and line sweeps, capped).
 # 4. Reported takes (never tuned on): the committed sample take, chain B (12 other held-out
 #    clips, seed 2), CMU 86_01 against its motion spans and behaviours, CMU 13_29 against its
 #    behaviours: `labanseg eval --method all --params ... --downstream`.
@@ -31,7 +31,7 @@ log() { echo "[$(( $(date +%s) - start )) s] $*" >&2; }
 
 pe="$data/perform-effort"
 methods="lma lma-paper velocity kcs pca grid random"
-max_eval_lma=40     # the LMA methods cost ~100x a baseline per evaluation
+max_eval_lma=120    # the LMA methods cost ~100x a baseline per evaluation (their analyses are cached)
 max_eval_other=150
 
 # 1. Held-out model.
@@ -98,7 +98,7 @@ Every number below comes from \`labanseg eval\` on takes **none of the parameter
 | role | takes |
 |---|---|
 | Effort model of the LMA methods | trained on the perform-effort clips of Picking, Pointing and walking only (\`labanseg train --corpus <those $(ls "$tmp/corpus" | wc -l) clips> --restarts 4\`); throwing and waving are held out |
-| tuning (grid descent, \`labanseg tune\`, at most $max_eval_lma evaluations for the LMA methods, $max_eval_other for the others) | \`sample7.bvh\`: the synthetic sample made with \`make-sample --seed 7\`; \`chain_a.bvh\`: a \`labanseg chain\` of 12 held-out clips (6 throwing, 6 waving, seed 1) |
+| tuning (grid descent then line sweeps, \`labanseg tune\`, at most $max_eval_lma evaluations for the LMA methods, $max_eval_other for the others) | \`sample7.bvh\`: the synthetic sample made with \`make-sample --seed 7\`; \`chain_a.bvh\`: a \`labanseg chain\` of 12 held-out clips (6 throwing, 6 waving, seed 1) |
 | reported: synthetic | \`assets/takes/sample.bvh\` (seed 2015) against \`sample.truth.csv\` |
 | reported: chain of held-out actions | \`chain_b.bvh\`: 12 other throwing/waving clips (seed 2), every clip's span as truth, exact boundaries |
 | reported: real, motion level | CMU \`86_01\` against \`86_01.motions.csv\` (13 spans; spans overlap and gaps are unlabelled, so a segment in a gap counts as unmatched although it may be right) |
