@@ -59,10 +59,10 @@ TAKES=(throwing waving 86_01)
 VARIANTS=(
   "lma|lma|"
   "lma_arms_only|lma|limbs=2"
-  "lma_deviation_score|lma|w_depth=0 w_effort_contrast=0 w_posture=0 w_deviation=1"
+  "lma_deviation_score|lma|w_depth=0 w_body_depth=0 w_effort_contrast=0 w_posture=0 w_deviation=1"
   "lma_rowcol_decoder|lma|decoder=0"
   "lma_no_activity_gate|lma|min_peak_speed=0"
-  "lma_body_depth|lma|w_body_depth=0.5"
+  "lma_limb_depth_only|lma|w_body_depth=0 w_depth=1"
   "lma_long_segments|lma|max_length_s=6"
   "lma-paper|lma-paper|"
   "lma-paper_whole_body|lma-paper|limbs=4"

@@ -122,7 +122,7 @@ w("`labanseg segment 86_01.amc` (38 s take), one thread, whole command (load, tr
   "median of 3 runs:")
 w("")
 for name, label in [("paper", "lma-paper (2 arms)"), ("paper4", "lma-paper, 4 limbs"),
-                    ("lma_depth", "lma, depth term only (no Effort windows)"), ("lma", "lma (defaults)")]:
+                    ("lma_depth", "lma without its Effort term (w_effort_contrast=0: no Effort windows)"), ("lma", "lma (defaults)")]:
     with open(os.path.join(work, "cost_%s.ms" % name)) as f:
         w("- %s: %s ms" % (label, f.read().strip()))
 w("")

@@ -203,8 +203,12 @@ class ScoredLmaMethod : public SegmentationMethod {
 
   static double default_weight(PairTerm term) {
     switch (term) {
-      // Chosen by pair AUC on dev truth (docs/quality.md): the terms that raised it.
-      case PairTerm::kDepth: return 1.0;
+      // Chosen by pair AUC on dev truth (docs/quality.md): the terms that raised it. The depth
+      // weight is shared half and half between the limb's own speed and the whole body's: pair
+      // AUC (defaults, held-out model) 0.867 / 0.869 / 0.648 -> 0.878 / 0.869 / 0.733 on the
+      // throwing chain / waving chain / 86_01.
+      case PairTerm::kDepth: return 0.5;
+      case PairTerm::kBodyDepth: return 0.5;
       case PairTerm::kEffortContrast: return 1.0;
       case PairTerm::kPosture: return 0.5;
       default: return 0.0;
