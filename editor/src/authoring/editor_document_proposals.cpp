@@ -66,6 +66,8 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   // The worker thread's limbs are analysed one after the other, each on every core (the UI
   // thread only draws while it waits).
   input.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Long gaps of the take (track_gaps.h): the LMA analyses skip them, and no row proposes across one.
+  const std::vector<CandidateSpan> gaps = gap_spans(long_gaps(take.tracks));
 
   // Arms the method's own `arm` parameter keeps (0 both, 1 right, 2 left).
   const double arm_choice = out.params.count("arm") ? out.params.at("arm") : 0.0;
@@ -93,7 +95,7 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   // editor_document_test checks the merged row against SegmentationMethod::segment.
   if (lma_arms) {
     LmaOptions options = lma_options(out.params, 1);
-    options.gaps = gap_spans(long_gaps(take.tracks));
+    options.gaps = gaps;
     std::vector<LmaLimbAnalysis> analyses(arms.size());
     std::vector<std::exception_ptr> errors(arms.size());
     auto analyse = [&](std::size_t k) {
@@ -140,8 +142,6 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
         if (lma) {
           if (cancelled(cancel)) return ProposalSet{method, out.params, {}, {}, 0.0, 0};
           step("heatmap");
-          LmaOptions options = lma_options(out.params, input.threads);
-          options.gaps = gap_spans(long_gaps(take.tracks));
           if (method == "lma") {  // its own picture: the pair score over the arm's candidates (cached)
             std::vector<LmaLimbAnalysis> picture = lma_scored_analyses(input, p);
             if (!picture.empty()) {
@@ -149,6 +149,8 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
               out.heatmaps.back().quantity = "score";
             }
           } else {
+            LmaOptions options = lma_options(out.params, input.threads);
+            options.gaps = gaps;
             out.heatmaps.push_back(heatmap_of(
                 analyse_limb_lma(*model, limb_frames(take.tracks, arm.limb), arm.limb, options),
                 options.search == SearchMode::kDense));
@@ -161,8 +163,7 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
     // The merged row is the method's own output, exactly what `labanseg segment` gives.
     out.rows.push_back(ProposalRow{kRowMerged, m->segment(input, out.params)});
   }
-  // As `labanseg segment`: no proposal across a long gap of the take (track_gaps.h).
-  const std::vector<CandidateSpan> gaps = gap_spans(long_gaps(take.tracks));
+  // As `labanseg segment`: no proposal across a long gap.
   for (ProposalRow& row : out.rows) drop_segments_in_gaps(row.segments, gaps);
   if (progress) progress(1.f, "done");
   out.compute_ms =

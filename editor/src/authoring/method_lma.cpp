@@ -330,8 +330,8 @@ class ScoredLmaMethod : public SegmentationMethod {
     return out;
   }
 
-  // Per 30 Hz frame the fastest of the limbs' end effectors (body frame) and of the pelvis in
-  // the world (its travel: walking, turning on the spot shows in the legs), body units/s.
+  // Per 30 Hz frame the fastest of the selected limbs' end effectors (body frame) and of the
+  // pelvis in the world (its travel: walking, turning on the spot shows in the legs), body units/s.
   static std::vector<double> whole_body_speed(const BodyTracks& tracks, const std::vector<Limb>& limbs, double sigma_s) {
     std::vector<double> body(static_cast<std::size_t>(tracks.frame_count()), 0.0);
     for (Limb limb : limbs) {
