@@ -11,3 +11,8 @@ target_include_directories(labanseg_runtime PUBLIC
 target_link_libraries(labanseg_runtime PRIVATE Eigen3::Eigen)
 target_compile_features(labanseg_runtime PUBLIC cxx_std_17)
 labanseg_warnings(labanseg_runtime)
+# The Effort nets' kernel must give the same bits in every ISA build and in the scalar one: no
+# multiply-add contraction there (GCC contracts by default once a target has FMA).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/net_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()

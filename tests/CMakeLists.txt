@@ -14,6 +14,8 @@ target_compile_definitions(labanseg_test_main PUBLIC
 file(GLOB RUNTIME_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.cpp")
 add_executable(runtime_tests ${RUNTIME_TESTS})
 target_link_libraries(runtime_tests PRIVATE labanseg::runtime labanseg_test_main)
+# net_kernel_test reads the runtime's private kernel header (runtime/src/net_kernel.h).
+target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 labanseg_warnings(runtime_tests)
 add_test(NAME runtime_tests COMMAND runtime_tests)
 

@@ -1,16 +1,12 @@
 #include "labanseg/runtime/shift_ensemble.h"
 #include "labanseg/runtime/large_page_allocator.h"
+#include "net_kernel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <thread>
 #include <unordered_map>
 
-// x86-64 with GCC or clang: SSE2 and AVX2 builds of the net kernel, picked at run time.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define LABANSEG_X86_KERNELS 1
-#include <immintrin.h>
-#endif
 
 namespace labanseg {
 namespace {
@@ -103,18 +99,6 @@ Status model_plan(const EffortModel& model, FeaturePlan& plan) {
   return plan.build(Span<const int>(indices.data(), indices.size()));
 }
 
-// Dot products in a fixed order: 8 interleaved partial sums (lane l takes q = l mod 8, in
-// order), then ((l0 + l4) + (l1 + l5)) + ((l2 + l6) + (l3 + l7)) + the tail. No reduction is
-// reassociated, so the SSE2 and AVX2 builds of the kernel below give the same bits, and a
-// vector's result never depends on how many vectors one call processes.
-inline float reduce_lanes(const float* lane, float tail) {
-  return ((lane[0] + lane[4]) + (lane[1] + lane[5])) + ((lane[2] + lane[6]) + (lane[3] + lane[7])) + tail;
-}
-
-inline float sigmoid(float x) {
-  return 1.f / (1.f + std::exp(-x));
-}
-
 // Sum of K_f over the factors: the width of a vector in the expanded layout, where factor f's
 // inputs are contiguous (in factor_inputs() order) after those of the factors before it.
 std::size_t expanded_width(const EffortModel& model) {
@@ -133,135 +117,11 @@ std::vector<std::int32_t> expanded_inputs(const EffortModel& model) {
   return out;
 }
 
-// sigmoid(w_g . x + b_g) for G consecutive hidden units (rows of w, k floats each): x is read
-// once for all of them. Lane l of unit g accumulates x[q] w_g[q] for q = l mod 8 in order; the
-// three builds below differ only in how many lanes one instruction moves.
-#define LABANSEG_HIDDEN_FINISH()                                                          \
-  for (int g = 0; g < G; ++g) {                                                         \
-    const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k);    \
-    float tail = 0.f;                                                                   \
-    for (int t = q; t < k; ++t) tail += x[t] * wg[t];                                   \
-    hidden[g] = sigmoid(reduce_lanes(lane[g], tail) + b[g]);                            \
-  }
-
-#if defined(LABANSEG_X86_KERNELS)
-template <int G>
-inline void hidden_units_sse(const float* x, const float* w, int k, const float* b, float* hidden) {
-  __m128 lo[G], hi[G];
-  for (int g = 0; g < G; ++g) lo[g] = hi[g] = _mm_setzero_ps();
-  int q = 0;
-  for (; q + 8 <= k; q += 8) {
-    const __m128 xl = _mm_loadu_ps(x + q), xh = _mm_loadu_ps(x + q + 4);
-    for (int g = 0; g < G; ++g) {
-      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
-      lo[g] = _mm_add_ps(lo[g], _mm_mul_ps(xl, _mm_loadu_ps(wg)));
-      hi[g] = _mm_add_ps(hi[g], _mm_mul_ps(xh, _mm_loadu_ps(wg + 4)));
-    }
-  }
-  float lane[G][8];
-  for (int g = 0; g < G; ++g) _mm_storeu_ps(lane[g], lo[g]), _mm_storeu_ps(lane[g] + 4, hi[g]);
-  LABANSEG_HIDDEN_FINISH()
-}
-
-// AVX2 without FMA: a multiply and an add per lane, the same bits as the SSE2 build.
-template <int G>
-__attribute__((target("avx2"))) inline void hidden_units_avx2(const float* x, const float* w, int k, const float* b,
-                                                              float* hidden) {
-  __m256 acc[G];
-  for (int g = 0; g < G; ++g) acc[g] = _mm256_setzero_ps();
-  int q = 0;
-  for (; q + 8 <= k; q += 8) {
-    const __m256 xv = _mm256_loadu_ps(x + q);
-    for (int g = 0; g < G; ++g) {
-      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
-      acc[g] = _mm256_add_ps(acc[g], _mm256_mul_ps(xv, _mm256_loadu_ps(wg)));
-    }
-  }
-  float lane[G][8];
-  for (int g = 0; g < G; ++g) _mm256_storeu_ps(lane[g], acc[g]);
-  LABANSEG_HIDDEN_FINISH()
-}
-#endif
-
-template <int G>
-inline void hidden_units_scalar(const float* x, const float* w, int k, const float* b, float* hidden) {
-  float lane[G][8] = {};
-  int q = 0;
-  for (; q + 8 <= k; q += 8) {
-    for (int g = 0; g < G; ++g) {
-      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
-      for (int l = 0; l < 8; ++l) lane[g][l] += x[q + l] * wg[l];
-    }
-  }
-  LABANSEG_HIDDEN_FINISH()
-}
-
-// The 12 outputs of classifier `shift` for one standardised vector `x` in the expanded layout;
-// `hidden` holds max H_f floats. The one kernel of evaluate_shift_rows() and the ensemble.
-#define LABANSEG_CLASSIFY_BODY(UNITS)                                                                   \
-  for (int f = 0; f < kEffortFactorCount; ++f) {                                                      \
-    const EffortNetView net = model.net(static_cast<EffortFactor>(f), shift);                         \
-    const int k = net.inputs;                                                                         \
-    const float* w1 = net.w1.data();                                                                  \
-    const float* b1 = net.b1.data();                                                                  \
-    const std::size_t row = static_cast<std::size_t>(k);                                              \
-    int h = 0;                                                                                        \
-    for (; h + 3 <= net.hidden; h += 3) UNITS<3>(x, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden + h); \
-    for (; h + 2 <= net.hidden; h += 2) UNITS<2>(x, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden + h); \
-    for (; h < net.hidden; ++h) UNITS<1>(x, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden + h);         \
-    float* o = out12 + f * kEffortElementCount;                                                       \
-    for (int e = 0; e < kEffortElementCount; ++e) {                                                   \
-      const float* w2 = net.w2.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(net.hidden); \
-      float acc = net.b2[static_cast<std::size_t>(e)];                                                \
-      for (int j = 0; j < net.hidden; ++j) acc += hidden[j] * w2[j];                                  \
-      o[e] = sigmoid(acc);                                                                            \
-    }                                                                                                 \
-    x += k;                                                                                           \
-  }
-
-using ClassifyFn = void (*)(const EffortModel&, int, const float*, float*, float*);
-
-[[maybe_unused]] void classify_scalar(const EffortModel& model, int shift, const float* x, float* out12,
-                                      float* hidden) {
-  LABANSEG_CLASSIFY_BODY(hidden_units_scalar)
-}
-
-#if defined(LABANSEG_X86_KERNELS)
-void classify_sse(const EffortModel& model, int shift, const float* x, float* out12, float* hidden) {
-  LABANSEG_CLASSIFY_BODY(hidden_units_sse)
-}
-__attribute__((target("avx2"))) void classify_avx2(const EffortModel& model, int shift, const float* x, float* out12,
-                                                   float* hidden) {
-  LABANSEG_CLASSIFY_BODY(hidden_units_avx2)
-}
-#endif
-
-ClassifyFn pick_classify() {
-#if defined(LABANSEG_X86_KERNELS)
-  if (__builtin_cpu_supports("avx2")) return classify_avx2;
-  return classify_sse;
-#else
-  return classify_scalar;
-#endif
-}
-
-void classify_expanded(const EffortModel& model, int shift, const float* x, float* out12, float* hidden) {
-  static const ClassifyFn fn = pick_classify();
-  fn(model, shift, x, out12, hidden);
-}
-
-std::size_t max_hidden(const EffortModel& model) {
-  std::size_t h = 0;
-  for (int f = 0; f < kEffortFactorCount; ++f)
-    h = std::max(h, static_cast<std::size_t>(model.hidden_count(static_cast<EffortFactor>(f))));
-  return h;
-}
-
 }  // namespace
 
 std::size_t shift_rows_scratch_size(const EffortModel& model, int count) {
   if (model.empty() || count < 1) return 0;
-  return expanded_width(model) + max_hidden(model);  // one vector at a time, whatever `count`
+  return expanded_width(model) + detail::net_scratch_size(model);  // one vector at a time, whatever `count`
 }
 
 Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float> rows,
@@ -281,14 +141,16 @@ Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float
     if (r < 0 || static_cast<std::size_t>(r) >= row_count) return Status::kInvalidArgument;
   }
   float* x = scratch.data();
-  float* hidden = scratch.data() + expanded_width(model);
+  float* net_scratch = scratch.data() + expanded_width(model);
   for (int c = 0; c < count; ++c) {
     const float* src = rows.data() + static_cast<std::size_t>(row_index[static_cast<std::size_t>(c) * index_stride]) * u;
     float* dst = x;
     for (int f = 0; f < kEffortFactorCount; ++f) {
       for (std::int32_t q : model.factor_inputs(static_cast<EffortFactor>(f))) *dst++ = src[q];
     }
-    classify_expanded(model, shift, x, out.data() + static_cast<std::size_t>(c) * kEffortOutputCount, hidden);
+    const float* xs[1] = {x};
+    float* outs[1] = {out.data() + static_cast<std::size_t>(c) * kEffortOutputCount};
+    detail::classify_batch(model, shift, xs, 1, outs, net_scratch);
   }
   return Status::kOk;
 }
@@ -429,7 +291,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
     ChunkRanges table;
     // The block's ranges x width, standardised; grows, and is reused by the worker's blocks.
     std::vector<float, detail::LargePageAllocator<float>> features;
-    std::vector<float> hidden(max_hidden(model));
+    std::vector<float> net_scratch(detail::net_scratch_size(model));
     std::vector<float> all;  // chunk x shifts x 12
     for (std::size_t q = static_cast<std::size_t>(t); q < chunks; q += threads) {
       const std::size_t c0 = q * chunk, c1 = std::min(n, c0 + chunk);
@@ -443,13 +305,20 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
       }
       const std::size_t per_candidate = static_cast<std::size_t>(shifts) * kEffortOutputCount;
       all.resize(static_cast<std::size_t>(m) * per_candidate);
+      // Classifier by classifier (its weights stay in L1), kNetBatch candidates per weight load.
       for (int k = 0; k < shifts; ++k) {
-        for (int c = 0; c < m; ++c) {
-          const std::size_t row = static_cast<std::size_t>(
-              table.row_of[static_cast<std::size_t>(c) * static_cast<std::size_t>(shifts) + static_cast<std::size_t>(k)]);
-          classify_expanded(model, k, features.data() + row * u,
-                            &all[static_cast<std::size_t>(c) * per_candidate + static_cast<std::size_t>(k) * kEffortOutputCount],
-                            hidden.data());
+        for (int first = 0; first < m; first += detail::kNetBatch) {
+          const int count = std::min(detail::kNetBatch, m - first);
+          const float* xs[detail::kNetBatch];
+          float* outs[detail::kNetBatch];
+          for (int i = 0; i < count; ++i) {
+            const std::size_t c = static_cast<std::size_t>(first + i);
+            const std::size_t row = static_cast<std::size_t>(
+                table.row_of[c * static_cast<std::size_t>(shifts) + static_cast<std::size_t>(k)]);
+            xs[i] = features.data() + row * u;
+            outs[i] = &all[c * per_candidate + static_cast<std::size_t>(k) * kEffortOutputCount];
+          }
+          detail::classify_batch(model, k, xs, count, outs, net_scratch.data());
         }
       }
       for (int c = 0; c < m; ++c) {

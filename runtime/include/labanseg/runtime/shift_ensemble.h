@@ -75,8 +75,9 @@ std::size_t shift_rows_scratch_size(const EffortModel& model, int count);
 
 // Classifier `shift` on `count` standardised input vectors: vector c is row
 // row_index[c * index_stride] of `rows` (row-major, U = model.input_count() floats a row).
-// Writes out[c * 12 + 3 * factor + element]. One vector at a time with a fixed summation order
-// (8 interleaved partial sums), so a vector's outputs do not depend on `count`. kInvalidArgument for a bad shift,
+// Writes out[c * 12 + 3 * factor + element]. The ensemble's own kernel (a fixed summation order
+// and one sigmoid algorithm in every SSE2/AVX2/AVX-512 build), so a vector's outputs depend
+// neither on `count` nor on the machine's vector width. kInvalidArgument for a bad shift,
 // a row index outside `rows` or a wrong-sized `out`; kBufferTooSmall for short scratch.
 Status evaluate_shift_rows(const EffortModel& model, int shift, Span<const float> rows,
                            const std::int32_t* row_index, std::size_t index_stride, int count,
