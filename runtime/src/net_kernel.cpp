@@ -55,28 +55,27 @@ inline float exp_scalar(float x) {
   for (int i = 0; i < n; ++i) v[i] = 1.f / (1.f + exp_scalar(-v[i]));
 }
 
-// Dot products of C vectors with G consecutive weight rows (k floats each), pre[c * stride + g]
-// = dot + bias. The scalar build of the lane order the vector builds use.
+// Dot products of C vectors with G consecutive weight rows (k floats each), pre[g * C + c]
+// = dot + bias (unit-major: the C vectors' values of a unit are contiguous). Lane l sums
+// x[q] w[q] for q = l mod 8 in order, the last step zero-padded when 8 does not divide k
+// (a lane past the end adds +0); the lanes reduce ((l0 + l4) + (l1 + l5)) + ((l2 + l6) +
+// (l3 + l7)). This is the scalar build of what the vector builds do.
 template <int C, int G>
-[[maybe_unused]] inline void dots_scalar(const float* const* x, const float* w, int k, const float* b, float* pre,
-                                         int stride) {
+[[maybe_unused]] inline void dots_scalar(const float* const* x, const float* w, int k, const float* b, float* pre) {
   float lane[C][G][8] = {};
-  int q = 0;
-  for (; q + 8 <= k; q += 8) {
+  for (int q = 0; q < k; q += 8) {
+    const int r = std::min(8, k - q);
     for (int g = 0; g < G; ++g) {
       const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
       for (int c = 0; c < C; ++c) {
-        for (int l = 0; l < 8; ++l) lane[c][g][l] += x[c][q + l] * wg[l];
+        for (int l = 0; l < 8; ++l) lane[c][g][l] += l < r ? x[c][q + l] * wg[l] : 0.f;
       }
     }
   }
   for (int c = 0; c < C; ++c) {
     for (int g = 0; g < G; ++g) {
-      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k);
       const float* l = lane[c][g];
-      float tail = 0.f;
-      for (int t = q; t < k; ++t) tail += x[c][t] * wg[t];
-      pre[c * stride + g] = ((((l[0] + l[4]) + (l[1] + l[5])) + ((l[2] + l[6]) + (l[3] + l[7]))) + tail) + b[g];
+      pre[g * C + c] = (((l[0] + l[4]) + (l[1] + l[5])) + ((l[2] + l[6]) + (l[3] + l[7]))) + b[g];
     }
   }
 }
@@ -124,21 +123,30 @@ void sigmoid_sse(float* v, int n) {
   }
 }
 
+// 8 floats from p as two halves, zero beyond the first r (r < 8: the last step of a row).
+inline void load8_sse(const float* p, int r, __m128& lo, __m128& hi) {
+  if (r >= 8) {
+    lo = _mm_loadu_ps(p), hi = _mm_loadu_ps(p + 4);
+    return;
+  }
+  float pad[8] = {};
+  std::copy(p, p + r, pad);
+  lo = _mm_loadu_ps(pad), hi = _mm_loadu_ps(pad + 4);
+}
+
 template <int C, int G>
-inline void dots_sse(const float* const* x, const float* w, int k, const float* b, float* pre, int stride) {
+inline void dots_sse(const float* const* x, const float* w, int k, const float* b, float* pre) {
   __m128 lo[C][G], hi[C][G];
   for (int c = 0; c < C; ++c) {
     for (int g = 0; g < G; ++g) lo[c][g] = hi[c][g] = _mm_setzero_ps();
   }
-  int q = 0;
-  for (; q + 8 <= k; q += 8) {
+  for (int q = 0; q < k; q += 8) {
+    const int r = k - q;
     __m128 wl[G], wh[G];
-    for (int g = 0; g < G; ++g) {
-      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q;
-      wl[g] = _mm_loadu_ps(wg), wh[g] = _mm_loadu_ps(wg + 4);
-    }
+    for (int g = 0; g < G; ++g) load8_sse(w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q, r, wl[g], wh[g]);
     for (int c = 0; c < C; ++c) {
-      const __m128 xl = _mm_loadu_ps(x[c] + q), xh = _mm_loadu_ps(x[c] + q + 4);
+      __m128 xl, xh;
+      load8_sse(x[c] + q, r, xl, xh);
       for (int g = 0; g < G; ++g) {
         lo[c][g] = _mm_add_ps(lo[c][g], _mm_mul_ps(xl, wl[g]));
         hi[c][g] = _mm_add_ps(hi[c][g], _mm_mul_ps(xh, wh[g]));
@@ -146,12 +154,7 @@ inline void dots_sse(const float* const* x, const float* w, int k, const float* 
     }
   }
   for (int c = 0; c < C; ++c) {
-    for (int g = 0; g < G; ++g) {
-      const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k);
-      float tail = 0.f;
-      for (int t = q; t < k; ++t) tail += x[c][t] * wg[t];
-      pre[c * stride + g] = (reduce4_sse(_mm_add_ps(lo[c][g], hi[c][g])) + tail) + b[g];
-    }
+    for (int g = 0; g < G; ++g) pre[g * C + c] = reduce4_sse(_mm_add_ps(lo[c][g], hi[c][g])) + b[g];
   }
 }
 
@@ -190,49 +193,102 @@ inline void dots_sse(const float* const* x, const float* w, int k, const float* 
       std::copy(pad, pad + (n - i), v + i);                                                            \
     }                                                                                                  \
   }                                                                                                    \
+  /* 8 floats from p, zero beyond the first r (r < 8: the last step of a row). */                     \
+  __attribute__((target(TARGET))) inline __m256 load8_##SUFFIX(const float* p, int r) {                 \
+    if (r >= 8) return _mm256_loadu_ps(p);                                                             \
+    const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);                                   \
+    return _mm256_maskload_ps(p, _mm256_cmpgt_epi32(_mm256_set1_epi32(r), lanes));                     \
+  }                                                                                                    \
+  /* The 8 lanes' reduction, as dots_scalar. */                                                        \
+  __attribute__((target(TARGET))) inline float reduce8_##SUFFIX(__m256 lanes) {                        \
+    return reduce4_sse(_mm_add_ps(_mm256_castps256_ps128(lanes), _mm256_extractf128_ps(lanes, 1)));    \
+  }                                                                                                    \
   template <int C, int G>                                                                              \
   __attribute__((target(TARGET))) inline void dots_##SUFFIX(const float* const* x, const float* w, int k, \
-                                                            const float* b, float* pre, int stride) {  \
+                                                            const float* b, float* pre) {              \
     __m256 acc[C][G];                                                                                  \
     for (int c = 0; c < C; ++c) {                                                                      \
       for (int g = 0; g < G; ++g) acc[c][g] = _mm256_setzero_ps();                                     \
     }                                                                                                  \
-    int q = 0;                                                                                         \
-    for (; q + 8 <= k; q += 8) {                                                                       \
+    for (int q = 0; q < k; q += 8) {                                                                   \
+      const int r = k - q;                                                                             \
       __m256 wv[G];                                                                                    \
       for (int g = 0; g < G; ++g)                                                                      \
-        wv[g] = _mm256_loadu_ps(w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q);     \
+        wv[g] = load8_##SUFFIX(w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q, r);   \
       for (int c = 0; c < C; ++c) {                                                                    \
-        const __m256 xv = _mm256_loadu_ps(x[c] + q);                                                   \
+        const __m256 xv = load8_##SUFFIX(x[c] + q, r);                                                 \
         for (int g = 0; g < G; ++g) acc[c][g] = _mm256_add_ps(acc[c][g], _mm256_mul_ps(xv, wv[g]));    \
       }                                                                                                \
     }                                                                                                  \
     for (int c = 0; c < C; ++c) {                                                                      \
-      for (int g = 0; g < G; ++g) {                                                                    \
-        const float* wg = w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k);                \
-        float tail = 0.f;                                                                              \
-        for (int t = q; t < k; ++t) tail += x[c][t] * wg[t];                                           \
-        const __m128 v = _mm_add_ps(_mm256_castps256_ps128(acc[c][g]), _mm256_extractf128_ps(acc[c][g], 1)); \
-        pre[c * stride + g] = (reduce4_sse(v) + tail) + b[g];                                          \
-      }                                                                                                \
+      for (int g = 0; g < G; ++g) pre[g * C + c] = reduce8_##SUFFIX(acc[c][g]) + b[g];                 \
     }                                                                                                  \
   }
 
 LABANSEG_AVX_KERNELS("avx2", avx2)
 LABANSEG_AVX_KERNELS("avx2,avx512f,avx512vl", avx512)
+
+// AVX-512 with two vectors per 512-bit register (lanes 0-7 vector c, 8-15 vector c + 1) and
+// each weight row broadcast to both halves: every lane does what the 8-lane builds do, in
+// half the instructions. C even; an odd C takes the 256-bit build above.
+// GCC 12 warns, inside its own avx512fintrin.h, that the intrinsics' undefined pass-through
+// operand "may be used uninitialized": a false positive, silenced for this function only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+template <int C, int G>
+__attribute__((target("avx2,avx512f,avx512vl"))) inline void dots_zmm(const float* const* x, const float* w, int k,
+                                                                      const float* b, float* pre) {
+  if constexpr (C % 2 != 0) {
+    dots_avx512<C, G>(x, w, k, b, pre);
+  } else {
+    constexpr int P = C / 2;
+    __m512 acc[P][G];
+    for (int p = 0; p < P; ++p) {
+      for (int g = 0; g < G; ++g) acc[p][g] = _mm512_setzero_ps();
+    }
+    for (int q = 0; q < k; q += 8) {
+      const int r = k - q;
+      __m512 wv[G];
+      for (int g = 0; g < G; ++g) {
+        const __m256 row = load8_avx512(w + static_cast<std::size_t>(g) * static_cast<std::size_t>(k) + q, r);
+        const __m512 wide = _mm512_zextps256_ps512(row);
+        wv[g] = _mm512_shuffle_f32x4(wide, wide, 0x44);  // (row, row)
+      }
+      for (int p = 0; p < P; ++p) {
+        const __m512 first = _mm512_zextps256_ps512(load8_avx512(x[2 * p] + q, r));
+        const __m512 second = _mm512_zextps256_ps512(load8_avx512(x[2 * p + 1] + q, r));
+        const __m512 xv = _mm512_shuffle_f32x4(first, second, 0x44);  // (vector 2p, vector 2p + 1)
+        for (int g = 0; g < G; ++g) acc[p][g] = _mm512_add_ps(acc[p][g], _mm512_mul_ps(xv, wv[g]));
+      }
+    }
+    for (int p = 0; p < P; ++p) {
+      for (int g = 0; g < G; ++g) {
+        const __m256 first = _mm512_castps512_ps256(acc[p][g]);
+        const __m256 second = _mm512_castps512_ps256(_mm512_shuffle_f32x4(acc[p][g], acc[p][g], 0xEE));
+        pre[g * C + 2 * p] = reduce8_avx512(first) + b[g];
+        pre[g * C + 2 * p + 1] = reduce8_avx512(second) + b[g];
+      }
+    }
+  }
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #endif
 
-// Hidden units of every factor, summed in the expanded layout (factor-major, then vector, then
-// unit): sum over f of C x H_f floats.
+// Hidden units of every factor: the sum of H_f.
 std::size_t hidden_total(const EffortModel& model) {
   std::size_t h = 0;
   for (int f = 0; f < kEffortFactorCount; ++f) h += static_cast<std::size_t>(model.hidden_count(static_cast<EffortFactor>(f)));
   return h;
 }
 
-// One classifier over a batch of C vectors: every factor's hidden pre-activations (C x H_f,
-// in blocks of up to 3 units sharing their x loads), one sigmoid over all of them, each
-// output's sum in order from its bias, one sigmoid over the C x 12 outputs.
+// One classifier over a batch of C vectors: every factor's hidden pre-activations (unit-major,
+// C values a unit, in blocks of up to 3 units sharing their x loads), one sigmoid over all of
+// them, each output's sum in order from its bias (the C vectors side by side, so the loop over
+// them vectorises), one sigmoid over the 12 C outputs, then each vector's 12 written out.
 #define LABANSEG_CLASSIFY_BATCH_BODY(DOTS, SIGMOID)                                                   \
   float* const hidden = scratch;                                                                      \
   float* const outputs = scratch + static_cast<std::size_t>(kNetBatch) * hidden_total(model);         \
@@ -247,9 +303,9 @@ std::size_t hidden_total(const EffortModel& model) {
     const float* b1 = net.b1.data();                                                                  \
     const std::size_t row = static_cast<std::size_t>(k);                                              \
     int h = 0;                                                                                        \
-    for (; h + 3 <= hn; h += 3) DOTS<C, 3>(xf, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden_f + h, hn); \
-    for (; h + 2 <= hn; h += 2) DOTS<C, 2>(xf, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden_f + h, hn); \
-    for (; h < hn; ++h) DOTS<C, 1>(xf, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden_f + h, hn);         \
+    for (; h + 3 <= hn; h += 3) DOTS<C, 3>(xf, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden_f + h * C); \
+    for (; h + 2 <= hn; h += 2) DOTS<C, 2>(xf, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden_f + h * C); \
+    for (; h < hn; ++h) DOTS<C, 1>(xf, w1 + static_cast<std::size_t>(h) * row, k, b1 + h, hidden_f + h * C);         \
     for (int c = 0; c < C; ++c) xf[c] += k;                                                           \
     hidden_f += C * hn;                                                                               \
   }                                                                                                   \
@@ -258,19 +314,21 @@ std::size_t hidden_total(const EffortModel& model) {
   for (int f = 0; f < kEffortFactorCount; ++f) {                                                      \
     const EffortNetView& net = nets[f];                                                               \
     const int hn = net.hidden;                                                                        \
-    for (int c = 0; c < C; ++c) {                                                                     \
-      const float* hc = hidden_f + c * hn;                                                            \
-      for (int e = 0; e < kEffortElementCount; ++e) {                                                 \
-        const float* w2 = net.w2.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(hn); \
-        float acc = net.b2[static_cast<std::size_t>(e)];                                              \
-        for (int j = 0; j < hn; ++j) acc += hc[j] * w2[j];                                            \
-        outputs[c * kEffortOutputCount + f * kEffortElementCount + e] = acc;                           \
+    for (int e = 0; e < kEffortElementCount; ++e) {                                                   \
+      const float* w2 = net.w2.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(hn);   \
+      float acc[C];                                                                                   \
+      for (int c = 0; c < C; ++c) acc[c] = net.b2[static_cast<std::size_t>(e)];                       \
+      for (int j = 0; j < hn; ++j) {                                                                  \
+        for (int c = 0; c < C; ++c) acc[c] += hidden_f[j * C + c] * w2[j];                            \
       }                                                                                               \
+      for (int c = 0; c < C; ++c) outputs[(f * kEffortElementCount + e) * C + c] = acc[c];            \
     }                                                                                                 \
     hidden_f += C * hn;                                                                               \
   }                                                                                                   \
   SIGMOID(outputs, C * kEffortOutputCount);                                                           \
-  for (int c = 0; c < C; ++c) std::copy(outputs + c * kEffortOutputCount, outputs + (c + 1) * kEffortOutputCount, out12[c]);
+  for (int c = 0; c < C; ++c) {                                                                       \
+    for (int o = 0; o < kEffortOutputCount; ++o) out12[c][o] = outputs[o * C + c];                   \
+  }
 
 using ClassifyFn = void (*)(const EffortModel&, int, const float* const*, float* const*, float*);
 
@@ -294,7 +352,7 @@ template <int C>
 __attribute__((target("avx2,avx512f,avx512vl"))) void classify_avx512(const EffortModel& model, int shift,
                                                                       const float* const* x, float* const* out12,
                                                                       float* scratch) {
-  LABANSEG_CLASSIFY_BATCH_BODY(dots_avx512, sigmoid_avx512)
+  LABANSEG_CLASSIFY_BATCH_BODY(dots_zmm, sigmoid_avx512)
 }
 #endif
 

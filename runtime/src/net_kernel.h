@@ -6,8 +6,9 @@
 // The batch shares every weight load among its vectors; each vector's arithmetic is the same
 // whatever the batch size, the ISA build (SSE2, AVX2, AVX-512VL, scalar) or the thread:
 //   - a hidden unit's dot product runs in 8 interleaved partial sums (lane l takes q = l mod 8,
-//     in order), reduced ((l0 + l4) + (l1 + l5)) + ((l2 + l6) + (l3 + l7)), + the tail in order,
-//     + the bias; multiplies and adds are never fused (the file builds with -ffp-contract=off);
+//     in order; the last step zero-padded when 8 does not divide K_f), reduced ((l0 + l4) +
+//     (l1 + l5)) + ((l2 + l6) + (l3 + l7)), + the bias; multiplies and adds are never fused
+//     (the file builds with -ffp-contract=off);
 //   - the sigmoid is 1 / (1 + exp(-x)) with net_exp() below, one algorithm in every build.
 #pragma once
 

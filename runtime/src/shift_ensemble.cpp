@@ -201,8 +201,15 @@ float ensemble_label_agreement(Span<const float> outputs, int shift_count, Span<
 
 namespace {
 
-// candidate_standardizer() with the features computed by `threads` threads, each on its own
-// contiguous share of the candidates (the same numbers for every thread count).
+// Candidates per block of the standardiser's statistics: a block's features are a worker's
+// reused scratch (this x the model's inputs floats), never the whole take's matrix.
+constexpr std::size_t kStatisticsBlock = 256;
+
+// candidate_standardizer() on `threads` threads. Population mean and std of every input over
+// the candidates' unshifted windows, in one pass: block by block, sums in double of x - x0 and
+// (x - x0)^2, x0 the first candidate's features (a shift near the data, so the one-pass
+// variance does not cancel), added up in block order whichever thread computed a block, so the
+// result does not depend on the thread count.
 Status candidate_standardizer_threads(const EffortModel& model, const FeatureBank& bank,
                                       Span<const CandidateSpan> candidates, int threads, EffortStandardizer& out) {
   if (model.empty() || candidates.empty() || threads < 1) return Status::kInvalidArgument;
@@ -210,13 +217,31 @@ Status candidate_standardizer_threads(const EffortModel& model, const FeatureBan
   Status s = model_plan(model, plan);
   if (s != Status::kOk) return s;
   const std::size_t u = plan.size(), n = candidates.size();
-  std::vector<float, detail::LargePageAllocator<float>> features(n * u);
-  const std::size_t parts = std::min(n, static_cast<std::size_t>(threads));
+  std::vector<float> shift(u);
+  s = bank.evaluate_plan(candidates[0].first, candidates[0].last, plan, Span<float>(shift.data(), u));
+  if (s != Status::kOk) return s;
+  const std::size_t blocks = (n + kStatisticsBlock - 1) / kStatisticsBlock;
+  std::vector<double> sums(blocks * 2 * u, 0.0);  // per block: u sums, then u sums of squares
+  const std::size_t parts = std::min(blocks, static_cast<std::size_t>(threads));
   std::vector<Status> status(parts, Status::kOk);
   auto work = [&](std::size_t t) {
-    const std::size_t c0 = n * t / parts, c1 = n * (t + 1) / parts;
-    status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
-                               features.data() + c0 * u);
+    std::vector<float> features(kStatisticsBlock * u);
+    for (std::size_t q = t; q < blocks; q += parts) {
+      const std::size_t c0 = q * kStatisticsBlock, c1 = std::min(n, c0 + kStatisticsBlock);
+      status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
+                                 features.data());
+      if (status[t] != Status::kOk) return;
+      double* sum = &sums[q * 2 * u];
+      double* square = sum + u;
+      for (std::size_t c = 0; c < c1 - c0; ++c) {
+        const float* row = features.data() + c * u;
+        for (std::size_t i = 0; i < u; ++i) {
+          const double d = static_cast<double>(row[i]) - shift[i];
+          sum[i] += d;
+          square[i] += d * d;
+        }
+      }
+    }
   };
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(work, t);
@@ -225,7 +250,18 @@ Status candidate_standardizer_threads(const EffortModel& model, const FeatureBan
   for (Status st : status) {
     if (st != Status::kOk) return st;
   }
-  return out.compute(Span<const float>(features.data(), features.size()), static_cast<int>(n), model.input_count());
+  constexpr double kMinStd = 1e-6;  // EffortStandardizer::compute's default: below it, scale 0
+  out.mean.assign(u, 0.f);
+  out.scale.assign(u, 0.f);
+  for (std::size_t i = 0; i < u; ++i) {
+    double sum = 0.0, square = 0.0;
+    for (std::size_t q = 0; q < blocks; ++q) sum += sums[q * 2 * u + i], square += sums[q * 2 * u + u + i];
+    const double mean = sum / static_cast<double>(n);
+    const double sd = std::sqrt(std::max(0.0, square / static_cast<double>(n) - mean * mean));
+    out.mean[i] = static_cast<float>(shift[i] + mean);
+    out.scale[i] = sd > kMinStd ? static_cast<float>(1.0 / sd) : 0.f;
+  }
+  return Status::kOk;
 }
 
 }  // namespace

@@ -62,7 +62,9 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
                                Span<const CandidateSpan> candidates, const EnsembleOptions& options,
                                EnsembleResult& out);
 
-// Test-time standardiser over the unshifted windows of `candidates` (the model's inputs).
+// Test-time standardiser over the unshifted windows of `candidates` (the model's inputs):
+// population mean and std, in one pass over blocks of candidates (memory: one block's
+// features, however many candidates).
 Status candidate_standardizer(const EffortModel& model, const FeatureBank& bank,
                               Span<const CandidateSpan> candidates, EffortStandardizer& out);
 
