@@ -57,13 +57,18 @@ std::uint64_t effort_model_checksum(Span<const std::uint8_t> bytes) {
 }
 
 std::uint64_t effort_bank_signature() {
-  std::uint64_t hash = kFnvOffset;
-  const int n = FeatureBank::feature_count();
-  for (int i = 0; i < n; ++i) {
-    const std::string name = FeatureBank::feature_name(i) + "\n";
-    hash = fnv1a_update(hash, reinterpret_cast<const std::uint8_t*>(name.data()), name.size());
-  }
-  return hash;
+  // Fixed for a build of the library: computed once (it builds 4,456 names; every ensemble
+  // call checks it).
+  static const std::uint64_t signature = [] {
+    std::uint64_t hash = kFnvOffset;
+    const int n = FeatureBank::feature_count();
+    for (int i = 0; i < n; ++i) {
+      const std::string name = FeatureBank::feature_name(i) + "\n";
+      hash = fnv1a_update(hash, reinterpret_cast<const std::uint8_t*>(name.data()), name.size());
+    }
+    return hash;
+  }();
+  return signature;
 }
 
 namespace {

@@ -85,7 +85,7 @@ constexpr std::size_t kEffortModelMaxDescription = 65536;
 std::uint64_t effort_model_checksum(Span<const std::uint8_t> bytes);
 // A signature of the linked FeatureBank: FNV-1a 64 over every feature_name(i) in order, each
 // followed by '\n'. A model built for another bank is refused by check_feature_bank().
-// Allocates (builds the names); call at load time, not per frame.
+// The first call allocates (builds the names) and keeps the value; later calls only read it.
 std::uint64_t effort_bank_signature();
 
 // One net's weights for one shift, views into the model (row-major).

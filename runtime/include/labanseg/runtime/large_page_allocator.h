@@ -7,10 +7,13 @@
 // computing. On Linux, a block of at least kLargeBlockBytes is aligned to 2 MiB, rounded up to
 // a multiple of it and marked MADV_HUGEPAGE, so the kernel backs it with transparent huge pages
 // where it can (a few faults); elsewhere, and for smaller blocks, it is plain operator new.
+// Freed blocks are kept (up to 256 MiB in all) and handed out again for the same rounded size,
+// so a repeated analysis (the editor re-segmenting a take) touches no fresh page.
 // Contents and results do not change; only memory placement does.
 #pragma once
 
 #include <cstddef>
+#include <new>
 
 namespace labanseg::detail {
 
@@ -36,6 +39,28 @@ struct LargePageAllocator {
   template <class U>
   bool operator!=(const LargePageAllocator<U>&) const noexcept {
     return false;
+  }
+};
+
+// LargePageAllocator whose value-initialisation leaves trivial elements uninitialised (as
+// `new float[n]` does): for scratch a caller writes before it reads, so that growing it
+// (vector::resize) does not first zero megabytes.
+template <class T>
+struct UninitializedLargePageAllocator : LargePageAllocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedLargePageAllocator<U>;
+  };
+  UninitializedLargePageAllocator() = default;
+  template <class U>
+  UninitializedLargePageAllocator(const UninitializedLargePageAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
   }
 };
 
