@@ -78,16 +78,25 @@ bool ranges_fit(const FeatureBank& bank, Span<const CandidateSpan> candidates, i
 }
 
 // The model's inputs of each range into `out` (row-major, ranges x plan.size()), standardised
-// by `z` when given: z = (x - mean) * scale.
+// by `z` when given: z = (x - mean) * scale. With a cache, the rows it holds are read from it,
+// and the others, computed, are also kept raw in `staging` for it.
 Status range_features(const FeaturePlan& plan, const FeatureBank& bank, Span<const CandidateSpan> ranges,
-                      const EffortStandardizer* z, float* out) {
+                      const EffortStandardizer* z, float* out, const RangeFeatureCache* cache = nullptr,
+                      RangeFeatureCache::Staging* staging = nullptr) {
   const std::size_t u = plan.size();
   for (std::size_t r = 0; r < ranges.size(); ++r) {
     float* row = out + r * u;
-    const Status s = bank.evaluate_plan(ranges[r].first, ranges[r].last, plan, Span<float>(row, u));
-    if (s != Status::kOk) return s;
+    const float* kept = cache != nullptr ? cache->find(ranges[r].first, ranges[r].last) : nullptr;
+    if (kept == nullptr) {
+      const Status s = bank.evaluate_plan(ranges[r].first, ranges[r].last, plan, Span<float>(row, u));
+      if (s != Status::kOk) return s;
+      if (staging != nullptr) std::copy(row, row + u, staging->add(ranges[r].first, ranges[r].last));
+      kept = row;
+    }
     if (z != nullptr) {
-      for (std::size_t q = 0; q < u; ++q) row[q] = (row[q] - z->mean[q]) * z->scale[q];
+      for (std::size_t q = 0; q < u; ++q) row[q] = (kept[q] - z->mean[q]) * z->scale[q];
+    } else if (kept != row) {
+      std::copy(kept, kept + u, row);
     }
   }
   return Status::kOk;
@@ -205,17 +214,16 @@ namespace {
 // reused scratch (this x the model's inputs floats), never the whole take's matrix.
 constexpr std::size_t kStatisticsBlock = 256;
 
-// candidate_standardizer() on `threads` threads. Population mean and std of every input over
-// the candidates' unshifted windows, in one pass: block by block, sums in double of x - x0 and
-// (x - x0)^2, x0 the first candidate's features (a shift near the data, so the one-pass
-// variance does not cancel), added up in block order whichever thread computed a block, so the
-// result does not depend on the thread count.
-Status candidate_standardizer_threads(const EffortModel& model, const FeatureBank& bank,
-                                      Span<const CandidateSpan> candidates, int threads, EffortStandardizer& out) {
-  if (model.empty() || candidates.empty() || threads < 1) return Status::kInvalidArgument;
-  FeaturePlan plan;
-  Status s = model_plan(model, plan);
-  if (s != Status::kOk) return s;
+// candidate_standardizer() of `plan`'s features on `threads` threads, reading the rows `cache`
+// holds. Population mean and std of every feature over the candidates' unshifted windows, in
+// one pass: block by block, sums in double of x - x0 and (x - x0)^2, x0 the first candidate's
+// features (a shift near the data, so the one-pass variance does not cancel), added up in
+// block order whichever thread computed a block, so the result depends neither on the thread
+// count nor on where a feature sits in the plan (a repeated feature gets the same statistics).
+Status candidate_statistics(const FeaturePlan& plan, const FeatureBank& bank, Span<const CandidateSpan> candidates,
+                            int threads, const RangeFeatureCache* cache, EffortStandardizer& out) {
+  if (candidates.empty() || threads < 1) return Status::kInvalidArgument;
+  Status s = Status::kOk;
   const std::size_t u = plan.size(), n = candidates.size();
   std::vector<float> shift(u);
   s = bank.evaluate_plan(candidates[0].first, candidates[0].last, plan, Span<float>(shift.data(), u));
@@ -229,7 +237,7 @@ Status candidate_standardizer_threads(const EffortModel& model, const FeatureBan
     for (std::size_t q = t; q < blocks; q += parts) {
       const std::size_t c0 = q * kStatisticsBlock, c1 = std::min(n, c0 + kStatisticsBlock);
       status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
-                                 features.data());
+                                 features.data(), cache);
       if (status[t] != Status::kOk) return;
       double* sum = &sums[q * 2 * u];
       double* square = sum + u;
@@ -268,7 +276,11 @@ Status candidate_standardizer_threads(const EffortModel& model, const FeatureBan
 
 Status candidate_standardizer(const EffortModel& model, const FeatureBank& bank,
                               Span<const CandidateSpan> candidates, EffortStandardizer& out) {
-  return candidate_standardizer_threads(model, bank, candidates, 1, out);
+  if (model.empty()) return Status::kInvalidArgument;
+  FeaturePlan plan;
+  const Status s = model_plan(model, plan);
+  if (s != Status::kOk) return s;
+  return candidate_statistics(plan, bank, candidates, 1, nullptr, out);
 }
 
 Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank,
@@ -286,30 +298,37 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   out.label_agreement.assign(n, 0.f);
   if (n == 0) return Status::kOk;
 
-  // Standardisation first, so every range's features are standardised once.
-  EffortStandardizer z;
+  // Features in the expanded layout (each factor's inputs contiguous, so the nets read them
+  // without a gather): the plan every range goes through, and the cache's row layout.
+  const std::vector<std::int32_t> expanded = expanded_inputs(model);
+  FeaturePlan plan;
+  {
+    std::vector<int> indices;
+    for (std::int32_t q : expanded) indices.push_back(model.input_features()[static_cast<std::size_t>(q)]);
+    const Status st = plan.build(Span<const int>(indices.data(), indices.size()));
+    if (st != Status::kOk) return st;
+  }
+  if (options.cache != nullptr) options.cache->bind(bank.frame_count(), bank.pad_frames(), plan.size());
+
+  // Standardisation first, so every range's features are standardised once: over the
+  // candidates (statistics per expanded position, the same as candidate_standardizer()'s of
+  // the input there) or with the training statistics of each position's input.
+  EffortStandardizer ez;
   const bool over_candidates =
       options.standardization == EnsembleStandardization::kCandidates ||
       (options.standardization == EnsembleStandardization::kModelDefault &&
        model.standardization() == EffortStandardization::kPerGroup);
-  Status status = over_candidates ? candidate_standardizer_threads(model, bank, candidates, options.threads, z)
-                                  : z.set(model.training_mean(), model.training_std());
-  if (status != Status::kOk) return status;
-
-  // Features in the expanded layout (each factor's inputs contiguous, so the nets read them
-  // without a gather), standardised with z's statistics of the same inputs.
-  const std::vector<std::int32_t> expanded = expanded_inputs(model);
-  FeaturePlan plan;
-  EffortStandardizer ez;
-  {
-    std::vector<int> indices;
+  if (over_candidates) {
+    const Status st = candidate_statistics(plan, bank, candidates, options.threads, options.cache, ez);
+    if (st != Status::kOk) return st;
+  } else {
+    EffortStandardizer z;
+    const Status st = z.set(model.training_mean(), model.training_std());
+    if (st != Status::kOk) return st;
     for (std::int32_t q : expanded) {
-      indices.push_back(model.input_features()[static_cast<std::size_t>(q)]);
       ez.mean.push_back(z.mean[static_cast<std::size_t>(q)]);
       ez.scale.push_back(z.scale[static_cast<std::size_t>(q)]);
     }
-    status = plan.build(Span<const int>(indices.data(), indices.size()));
-    if (status != Status::kOk) return status;
   }
 
   // Blocks of candidates: a block's distinct ranges -> features, standardised -> every
@@ -323,10 +342,15 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   const std::size_t chunks = (n + chunk - 1) / chunk;
   const std::size_t u = plan.size();
   std::vector<Status> worker_status(threads, Status::kOk);
+  std::vector<RangeFeatureCache::Staging> staged;
+  if (options.cache != nullptr) {
+    for (std::size_t t = 0; t < threads; ++t) staged.push_back(options.cache->staging());
+  }
   auto work = [&](int t) {
     ChunkRanges table;
-    // The block's ranges x width, standardised; grows, and is reused by the worker's blocks.
-    std::vector<float, detail::LargePageAllocator<float>> features;
+    // The block's ranges x width, standardised; grows (uninitialised: every row is written
+    // before it is read), and is reused by the worker's blocks.
+    std::vector<float, detail::UninitializedLargePageAllocator<float>> features;
     std::vector<float> net_scratch(detail::net_scratch_size(model));
     std::vector<float> all;  // chunk x shifts x 12
     for (std::size_t q = static_cast<std::size_t>(t); q < chunks; q += threads) {
@@ -334,7 +358,8 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
       const int m = static_cast<int>(c1 - c0);
       collect_chunk_ranges(Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), s, table);
       if (features.size() < table.ranges.size() * u) features.resize(table.ranges.size() * u);
-      const Status st = range_features(plan, bank, Span<const CandidateSpan>(table.ranges), &ez, features.data());
+      const Status st = range_features(plan, bank, Span<const CandidateSpan>(table.ranges), &ez, features.data(),
+                                       options.cache, staged.empty() ? nullptr : &staged[static_cast<std::size_t>(t)]);
       if (st != Status::kOk) {
         worker_status[static_cast<std::size_t>(t)] = st;
         return;
@@ -377,7 +402,91 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   for (Status st : worker_status) {
     if (st != Status::kOk) return st;
   }
+  for (RangeFeatureCache::Staging& stage : staged) options.cache->adopt(std::move(stage));  // read-only while they ran
   return Status::kOk;
+}
+
+// [SECTION] RangeFeatureCache
+
+std::uint64_t RangeFeatureCache::key(int first, int last) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) | static_cast<std::uint32_t>(last);
+}
+
+void RangeFeatureCache::free_block(Block& b, std::size_t width) {
+  if (b.rows != nullptr) detail::free_large(b.rows, kBlockRows * width * sizeof(float));
+  b.rows = nullptr;
+  b.keys.clear();
+}
+
+std::size_t RangeFeatureCache::bytes() const {
+  return blocks_.size() * kBlockRows * width_ * sizeof(float);
+}
+
+void RangeFeatureCache::clear() {
+  for (Block& b : blocks_) free_block(b, width_);
+  blocks_.clear();
+  index_.clear();
+}
+
+RangeFeatureCache::~RangeFeatureCache() {
+  clear();
+}
+
+const float* RangeFeatureCache::find(int first, int last) const {
+  const auto it = index_.find(key(first, last));
+  return it == index_.end() ? nullptr : it->second;
+}
+
+void RangeFeatureCache::bind(int frame_count, int pad_frames, std::size_t width) {
+  if (frame_count == frame_count_ && pad_frames == pad_frames_ && width == width_) return;
+  clear();
+  frame_count_ = frame_count, pad_frames_ = pad_frames, width_ = width;
+}
+
+RangeFeatureCache::Staging RangeFeatureCache::staging() const {
+  Staging s;
+  s.width_ = width_;
+  return s;
+}
+
+RangeFeatureCache::Staging::~Staging() {
+  for (Block& b : blocks_) free_block(b, width_);
+}
+
+float* RangeFeatureCache::Staging::add(int first, int last) {
+  if (blocks_.empty() || blocks_.back().keys.size() == kBlockRows) {
+    Block b;
+    b.rows = static_cast<float*>(detail::allocate_large(kBlockRows * width_ * sizeof(float)));
+    b.keys.reserve(kBlockRows);
+    blocks_.push_back(std::move(b));
+  }
+  Block& b = blocks_.back();
+  float* row = b.rows + b.keys.size() * width_;
+  b.keys.push_back(key(first, last));
+  return row;
+}
+
+void RangeFeatureCache::adopt(Staging&& staged) {
+  if (staged.width_ != width_) return;  // staged for another binding: its destructor frees it
+  for (Block& b : staged.blocks_) {
+    for (std::size_t r = 0; r < b.keys.size(); ++r) index_.emplace(b.keys[r], b.rows + r * width_);
+    blocks_.push_back(std::move(b));
+  }
+  staged.blocks_.clear();
+  // Oldest blocks out while over the budget (a range dropped is one index entry pointing into
+  // the block; an entry added later for the same range points elsewhere and stays).
+  std::size_t drop = 0;
+  while (blocks_.size() - drop > 1 && (blocks_.size() - drop) * kBlockRows * width_ * sizeof(float) > max_bytes_) {
+    Block& b = blocks_[drop++];
+    const float* begin = b.rows;
+    const float* end = b.rows + kBlockRows * width_;
+    for (std::uint64_t k : b.keys) {
+      const auto it = index_.find(k);
+      if (it != index_.end() && it->second >= begin && it->second < end) index_.erase(it);
+    }
+    free_block(b, width_);
+  }
+  blocks_.erase(blocks_.begin(), blocks_.begin() + static_cast<std::ptrdiff_t>(drop));
 }
 
 }  // namespace labanseg

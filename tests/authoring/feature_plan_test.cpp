@@ -170,3 +170,84 @@ TEST_CASE("the blocked shift ensemble equals Eq. 1-2 classifier by classifier on
   MESSAGE("largest difference of an unshifted output from EffortModel::evaluate: " << worst);
   CHECK(worst <= 1e-5f);
 }
+
+TEST_CASE("a range-feature cache changes no result, across candidate sets, evictions and tracks") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  std::vector<LimbFrame> frames = arm_86_01();
+  frames.resize(700);
+  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  const int s = model.max_shift();
+  FeatureBank bank;
+  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), s) == Status::kOk);
+  // Two candidate sets sharing most of their boundaries, as when the pruned search's speed
+  // threshold moves: B drops every fifth boundary of A and adds a few of its own.
+  std::vector<int> a_frames, b_frames;
+  for (int f = 10; f < 690; f += 23) a_frames.push_back(f);
+  for (std::size_t i = 0; i < a_frames.size(); ++i) {
+    if (i % 5 != 4) b_frames.push_back(a_frames[i]);
+  }
+  for (int f : {131, 402, 577}) b_frames.push_back(f);
+  std::sort(b_frames.begin(), b_frames.end());
+  auto pairs = [](const std::vector<int>& boundaries) {
+    std::vector<CandidateSpan> out;
+    for (std::size_t i = 0; i < boundaries.size(); ++i) {
+      for (std::size_t j = i + 1; j < boundaries.size(); ++j) {
+        const int length = boundaries[j] - boundaries[i] + 1;
+        if (length >= 20 && length <= 100) out.push_back({boundaries[i], boundaries[j]});
+      }
+    }
+    return out;
+  };
+  const std::vector<CandidateSpan> set_a = pairs(a_frames), set_b = pairs(b_frames);
+  REQUIRE(set_a.size() > 40);
+  REQUIRE(set_b.size() > 40);
+
+  auto run = [&](const std::vector<CandidateSpan>& set, RangeFeatureCache* cache, int threads) {
+    EnsembleOptions options;
+    options.threads = threads;
+    options.cache = cache;
+    EnsembleResult r;
+    REQUIRE(evaluate_shift_ensemble(model, bank, Span<const CandidateSpan>(set.data(), set.size()), options, r) ==
+            Status::kOk);
+    return r;
+  };
+  auto same = [](const EnsembleResult& x, const EnsembleResult& y) {
+    CHECK(x.deviation == y.deviation);
+    CHECK(x.mean_outputs == y.mean_outputs);
+    CHECK(x.unshifted == y.unshifted);
+    CHECK(x.label_agreement == y.label_agreement);
+  };
+  const EnsembleResult plain_a = run(set_a, nullptr, 2), plain_b = run(set_b, nullptr, 2);
+
+  RangeFeatureCache cache;
+  same(run(set_a, &cache, 2), plain_a);  // fills it
+  const std::size_t after_a = cache.ranges();
+  CHECK(after_a > set_a.size() * 60);  // most of each candidate's 121 ranges are distinct
+  same(run(set_b, &cache, 2), plain_b);  // mostly answered from it
+  const std::size_t added = cache.ranges() - after_a;
+  MESSAGE("ranges kept after set A: " << after_a << "; set B added " << added << " (" << set_b.size()
+                                      << " candidates, " << cache.bytes() / (1 << 20) << " MiB)");
+  CHECK(added < after_a / 2);
+  same(run(set_a, &cache, 1), plain_a);  // back again, one thread
+
+  // A cache far smaller than one set: the oldest blocks go, the numbers stay.
+  RangeFeatureCache small(std::size_t{4} << 20);
+  same(run(set_a, &small, 2), plain_a);
+  same(run(set_b, &small, 2), plain_b);
+  CHECK(small.bytes() <= std::size_t{8} << 20);  // one block (1,024 rows) may stay above the budget
+
+  // Another track's bank through the same cache: it starts over rather than answer from it.
+  std::vector<LimbFrame> other(frames.begin() + 50, frames.end());
+  FeatureBank other_bank;
+  REQUIRE(other_bank.prepare(Span<const LimbFrame>(other.data(), other.size()), s) == Status::kOk);
+  EnsembleOptions options;
+  EnsembleResult plain_other, cached_other;
+  options.threads = 2;
+  REQUIRE(evaluate_shift_ensemble(model, other_bank, Span<const CandidateSpan>(set_a.data(), 40), options,
+                                  plain_other) == Status::kOk);
+  options.cache = &cache;
+  REQUIRE(evaluate_shift_ensemble(model, other_bank, Span<const CandidateSpan>(set_a.data(), 40), options,
+                                  cached_other) == Status::kOk);
+  same(cached_other, plain_other);
+  CHECK(cache.ranges() < after_a);  // emptied, then holds the new track's ranges only
+}

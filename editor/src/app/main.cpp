@@ -81,8 +81,9 @@ int bench(labanseg::EditorApp& app, int frames) {
               cpu_ms, 1000.0 / cpu_ms, 1000.0 * cores / cpu_ms, cores);
 
   // Parameter change -> proposals on screen, per tuned parameter of the current method: three
-  // changes to values not seen before (no cache can answer), median wall time. Methods that
-  // keep their costly analysis across decoder-only parameters (`lma`) show it here.
+  // changes to values not seen before (no cached analysis can answer), median wall time.
+  // Methods that keep their costly analysis across decoder-only parameters (`lma`) show it
+  // here, and so does `lma`'s cache of range features (filled by the first change).
   const std::string method = doc.current_method();
   const auto m = make_method(method);
   const MethodParams initial = resolve_params(*m, doc.method_params(method));
@@ -110,8 +111,8 @@ int bench(labanseg::EditorApp& app, int frames) {
     }
     doc.set_method_param(method, spec.name, base);
     app.wait_for_jobs(120.0);
-    std::printf("  %-24s %8.1f ms (segmentation alone %.1f ms; ratio %.2f)\n", spec.name.c_str(), median(wall),
-                median(job), median(wall) / 100.0);
+    std::printf("  %-24s %8.1f ms (segmentation alone %.1f ms; ratio %.2f; in order %.0f / %.0f / %.0f ms)\n",
+                spec.name.c_str(), median(wall), median(job), median(wall) / 100.0, wall[0], wall[1], wall[2]);
   }
   return 0;
 }

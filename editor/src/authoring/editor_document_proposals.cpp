@@ -66,6 +66,7 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   // The worker thread's limbs are analysed one after the other, each on every core (the UI
   // thread only draws while it waits).
   input.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  input.repeated = true;  // the animator moves a slider: lma keeps the take's range features
   // Long gaps of the take (track_gaps.h): the LMA analyses skip them, and no row proposes across one.
   const std::vector<CandidateSpan> gaps = gap_spans(long_gaps(take.tracks));
 

@@ -83,6 +83,7 @@ void boundary_effort(const EffortModel& model, const FeatureBank& bank, int n, c
   EnsembleOptions eo;
   eo.standardization = options.standardization;
   eo.threads = options.threads;
+  eo.cache = options.feature_cache;
   EnsembleResult r;
   const Status s = evaluate_shift_ensemble(model, bank, Span<const CandidateSpan>(windows.data(), windows.size()),
                                            eo, r);
@@ -135,6 +136,7 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
   EnsembleOptions ensemble;
   ensemble.standardization = options.standardization;
   ensemble.threads = options.threads;
+  ensemble.cache = options.feature_cache;
   const Status s = evaluate_shift_ensemble(
       model, bank, Span<const CandidateSpan>(a.candidates.data(), a.candidates.size()), ensemble, a.ensemble);
   if (s != Status::kOk) throw InputError(std::string("shift ensemble: ") + status_message(s));

@@ -240,6 +240,33 @@ class ScoredLmaMethod : public SegmentationMethod {
   };
   static constexpr std::size_t kCacheEntries = 16;
 
+  // Raw range features of the last few limb tracks (RangeFeatureCache), when the input says
+  // the take is segmented repeatedly (the editor): a new pruned speed threshold or Effort
+  // window moves a few candidate boundaries, and only the frame ranges no earlier analysis of
+  // the track read are computed. The first analysis (opening a take) fills it, which costs
+  // the memory's first touch (measured on CMU 86_01 here: 0.3 -> 1.1 s for the four limbs;
+  // changes after it 0.3 -> ~0.1 s without the editor drawing). 4 tracks (one take's limbs) of
+  // at most 128 MB each (~45,000 ranges; 86_01's limbs read 14,000-31,000: ~300 MB in all).
+  struct FeatureCacheSlot {
+    CacheKey track;  // the track fields only (tracks, model, frames, fingerprint, limb)
+    std::mutex mutex;  // held while an analysis reads or fills the cache
+    RangeFeatureCache cache{std::size_t{128} << 20};
+  };
+  static constexpr std::size_t kFeatureCaches = 4;
+
+  std::shared_ptr<FeatureCacheSlot> feature_cache_for(const CacheKey& key) const {
+    CacheKey track{key.tracks, key.model, key.frames, key.fingerprint, key.limb};
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    for (const std::shared_ptr<FeatureCacheSlot>& slot : feature_caches_) {
+      if (slot->track == track) return slot;
+    }
+    auto slot = std::make_shared<FeatureCacheSlot>();
+    slot->track = track;
+    feature_caches_.push_back(slot);
+    if (feature_caches_.size() > kFeatureCaches) feature_caches_.erase(feature_caches_.begin());
+    return slot;
+  }
+
   static double fingerprint(const std::vector<LimbFrame>& frames) {
     double f = 0.0;
     for (std::size_t i = 0; i < frames.size(); i += 97) {
@@ -282,7 +309,16 @@ class ScoredLmaMethod : public SegmentationMethod {
         }
       }
       if (!entry.analysis) {
-        auto analysis = std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, options));
+        // When the take is segmented repeatedly: the track's feature cache, unless another
+        // analysis of the same track holds it now.
+        const std::shared_ptr<FeatureCacheSlot> slot = input.repeated ? feature_cache_for(key) : nullptr;
+        std::unique_lock<std::mutex> hold;
+        if (slot) hold = std::unique_lock<std::mutex>(slot->mutex, std::try_to_lock);
+        LmaOptions limb_options = options;
+        if (hold.owns_lock()) limb_options.feature_cache = &slot->cache;
+        auto analysis =
+            std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, limb_options));
+        if (hold.owns_lock()) hold.unlock();
         const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
         PairTermInput in;
         in.speed = &speed;
@@ -362,6 +398,7 @@ class ScoredLmaMethod : public SegmentationMethod {
 
   mutable std::mutex cache_mutex_;
   mutable std::vector<CacheEntry> cache_;
+  mutable std::vector<std::shared_ptr<FeatureCacheSlot>> feature_caches_;
 
   // A segment for candidate c of limb l: its Effort and the share of the limb's candidates it
   // outscores as confidence.

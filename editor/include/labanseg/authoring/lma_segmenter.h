@@ -38,6 +38,9 @@ struct LmaOptions {
   // boundaries too. Empty (the default): every frame is usable.
   std::vector<CandidateSpan> gaps;
   int threads = 1;
+  // Raw range features kept from earlier analyses of the same limb track (shift_ensemble.h):
+  // only ranges it does not hold are computed. nullptr: all are. Same results either way.
+  RangeFeatureCache* feature_cache = nullptr;
 };
 
 struct LmaLimbAnalysis {

@@ -58,6 +58,10 @@ struct SegmentationInput {
   const BodyTracks* tracks = nullptr;
   const EffortModel* effort_model = nullptr;  // the LMA methods need one; others ignore it
   int threads = 1;                            // worker threads a method may use
+  // The same take is segmented again and again with other parameters (the editor, the tuner):
+  // a method may keep per-track intermediate results for the next call (`lma`: its range
+  // features). The results are the same; only time and memory change.
+  bool repeated = false;
 };
 
 class SegmentationMethod {

@@ -14,11 +14,14 @@
 // range and candidate, so results do not depend on the thread count or the block size.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "labanseg/runtime/effort_model.h"
 #include "labanseg/runtime/feature_bank.h"
+#include "labanseg/runtime/large_page_allocator.h"
 #include "labanseg/runtime/span.h"
 #include "labanseg/runtime/status.h"
 
@@ -45,12 +48,78 @@ enum class EnsembleStandardization {
   kTraining,      // with the model's training mean/std
 };
 
+// The raw features (before standardisation) of frame ranges of one limb track, kept from one
+// evaluate_shift_ensemble() call to the next, so that a new set of candidates -- an editor
+// moving the pruned search's speed threshold adds or drops a few boundaries -- computes only
+// the ranges no earlier call on the same track computed. The numbers are the same bits with or
+// without it (a range's features depend on the range and the track only).
+//
+// One cache serves one limb track and one model: the caller keys it (the ensemble clears it
+// when the track's length, padding or the model's input count differ from what it holds, but
+// cannot tell two tracks of the same length apart). Memory: the model's inputs (expanded,
+// 740 floats for the shipped model, ~3 KB) a range, at most max_bytes; a call whose new ranges
+// would pass it empties the cache first and keeps what fits. Not for concurrent calls.
+class RangeFeatureCache {
+ public:
+  explicit RangeFeatureCache(std::size_t max_bytes = std::size_t{128} << 20) : max_bytes_(max_bytes) {}
+  RangeFeatureCache(const RangeFeatureCache&) = delete;
+  RangeFeatureCache& operator=(const RangeFeatureCache&) = delete;
+
+  std::size_t ranges() const { return index_.size(); }
+  std::size_t bytes() const;
+  void clear();
+
+  // For evaluate_shift_ensemble(). The row of (first, last), nullptr when not kept.
+  const float* find(int first, int last) const;
+  // Empties the cache unless it holds rows of `width` floats for a bank of this shape.
+  void bind(int frame_count, int pad_frames, std::size_t width);
+
+  // Rows one worker computes during a call, in blocks that never move; the cache adopts the
+  // blocks after the call (adopt()), so nothing is copied twice.
+  struct Block {
+    float* rows = nullptr;             // kBlockRows x width floats, on large pages
+    std::vector<std::uint64_t> keys;   // one per row used, in order
+  };
+  class Staging {
+   public:
+    Staging() = default;
+    Staging(Staging&&) noexcept = default;
+    Staging& operator=(Staging&&) noexcept = default;
+    ~Staging();
+    // Room for the raw row of (first, last), `width` floats (the bound width).
+    float* add(int first, int last);
+
+   private:
+    friend class RangeFeatureCache;
+    std::size_t width_ = 0;
+    std::vector<Block> blocks_;
+  };
+  Staging staging() const;
+  // Indexes `staged`'s rows (a range already kept stays as it was), then drops the oldest
+  // blocks while the cache holds more than max_bytes.
+  void adopt(Staging&& staged);
+
+  ~RangeFeatureCache();
+
+ private:
+  static constexpr std::size_t kBlockRows = 1024;
+  static std::uint64_t key(int first, int last);
+  static void free_block(Block& b, std::size_t width);
+  std::unordered_map<std::uint64_t, const float*> index_;
+  std::vector<Block> blocks_;  // oldest first
+  std::size_t width_ = 0, max_bytes_ = 0;
+  int frame_count_ = -1, pad_frames_ = -1;
+};
+
 struct EnsembleOptions {
   EnsembleStandardization standardization = EnsembleStandardization::kModelDefault;
   int threads = 1;              // >= 1
   // Most candidates per block (fewer when that balances the threads better); a block's
   // scratch is at most this x (2s+1)^2 ranges x the model's inputs floats.
   int chunk_candidates = 1024;
+  // When given, ranges it holds are not recomputed and the ranges this call computes are added
+  // to it (see RangeFeatureCache). nullptr: every range is computed.
+  RangeFeatureCache* cache = nullptr;
 };
 
 // Evaluates every candidate of one limb track. `bank` must be prepared with
