@@ -7,9 +7,13 @@
 #include <thread>
 #include <unordered_map>
 
-
 namespace labanseg {
 namespace {
+
+// One 64-bit key per frame range (first, last): the chunk's dedupe map and the range cache.
+std::uint64_t range_key(int first, int last) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) | static_cast<std::uint32_t>(last);
+}
 
 // The frame ranges the classifiers of one chunk of candidates read, each once, and for each
 // (candidate, shift) the row of its range. Reused across chunks (a worker's scratch), so after
@@ -51,9 +55,8 @@ void collect_chunk_ranges(Span<const CandidateSpan> chunk, int max_shift, ChunkR
           if (cell < 0) cell = static_cast<std::int32_t>(out.ranges.size()), out.ranges.push_back({first, last});
           row = cell;
         } else {
-          const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) |
-                                    static_cast<std::uint32_t>(last);
-          const auto [it, inserted] = out.index.emplace(key, static_cast<std::int32_t>(out.ranges.size()));
+          const auto [it, inserted] =
+              out.index.emplace(range_key(first, last), static_cast<std::int32_t>(out.ranges.size()));
           if (inserted) out.ranges.push_back({first, last});
           row = it->second;
         }
@@ -223,10 +226,9 @@ constexpr std::size_t kStatisticsBlock = 256;
 Status candidate_statistics(const FeaturePlan& plan, const FeatureBank& bank, Span<const CandidateSpan> candidates,
                             int threads, const RangeFeatureCache* cache, EffortStandardizer& out) {
   if (candidates.empty() || threads < 1) return Status::kInvalidArgument;
-  Status s = Status::kOk;
   const std::size_t u = plan.size(), n = candidates.size();
   std::vector<float> shift(u);
-  s = bank.evaluate_plan(candidates[0].first, candidates[0].last, plan, Span<float>(shift.data(), u));
+  const Status s = bank.evaluate_plan(candidates[0].first, candidates[0].last, plan, Span<float>(shift.data(), u));
   if (s != Status::kOk) return s;
   const std::size_t blocks = (n + kStatisticsBlock - 1) / kStatisticsBlock;
   std::vector<double> sums(blocks * 2 * u, 0.0);  // per block: u sums, then u sums of squares
@@ -258,7 +260,6 @@ Status candidate_statistics(const FeaturePlan& plan, const FeatureBank& bank, Sp
   for (Status st : status) {
     if (st != Status::kOk) return st;
   }
-  constexpr double kMinStd = 1e-6;  // EffortStandardizer::compute's default: below it, scale 0
   out.mean.assign(u, 0.f);
   out.scale.assign(u, 0.f);
   for (std::size_t i = 0; i < u; ++i) {
@@ -267,7 +268,7 @@ Status candidate_statistics(const FeaturePlan& plan, const FeatureBank& bank, Sp
     const double mean = sum / static_cast<double>(n);
     const double sd = std::sqrt(std::max(0.0, square / static_cast<double>(n) - mean * mean));
     out.mean[i] = static_cast<float>(shift[i] + mean);
-    out.scale[i] = sd > kMinStd ? static_cast<float>(1.0 / sd) : 0.f;
+    out.scale[i] = sd > EffortStandardizer::kMinStd ? static_cast<float>(1.0 / sd) : 0.f;
   }
   return Status::kOk;
 }
@@ -408,18 +409,18 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
 
 // [SECTION] RangeFeatureCache
 
-std::uint64_t RangeFeatureCache::key(int first, int last) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) | static_cast<std::uint32_t>(last);
+std::size_t RangeFeatureCache::block_bytes(std::size_t width) {
+  return kBlockRows * width * sizeof(float);
 }
 
 void RangeFeatureCache::free_block(Block& b, std::size_t width) {
-  if (b.rows != nullptr) detail::free_large(b.rows, kBlockRows * width * sizeof(float));
+  if (b.rows != nullptr) detail::free_large(b.rows, block_bytes(width));
   b.rows = nullptr;
   b.keys.clear();
 }
 
 std::size_t RangeFeatureCache::bytes() const {
-  return blocks_.size() * kBlockRows * width_ * sizeof(float);
+  return blocks_.size() * block_bytes(width_);
 }
 
 void RangeFeatureCache::clear() {
@@ -433,7 +434,7 @@ RangeFeatureCache::~RangeFeatureCache() {
 }
 
 const float* RangeFeatureCache::find(int first, int last) const {
-  const auto it = index_.find(key(first, last));
+  const auto it = index_.find(range_key(first, last));
   return it == index_.end() ? nullptr : it->second;
 }
 
@@ -456,13 +457,13 @@ RangeFeatureCache::Staging::~Staging() {
 float* RangeFeatureCache::Staging::add(int first, int last) {
   if (blocks_.empty() || blocks_.back().keys.size() == kBlockRows) {
     Block b;
-    b.rows = static_cast<float*>(detail::allocate_large(kBlockRows * width_ * sizeof(float)));
+    b.rows = static_cast<float*>(detail::allocate_large(block_bytes(width_)));
     b.keys.reserve(kBlockRows);
     blocks_.push_back(std::move(b));
   }
   Block& b = blocks_.back();
   float* row = b.rows + b.keys.size() * width_;
-  b.keys.push_back(key(first, last));
+  b.keys.push_back(range_key(first, last));
   return row;
 }
 
@@ -476,7 +477,7 @@ void RangeFeatureCache::adopt(Staging&& staged) {
   // Oldest blocks out while over the budget (a range dropped is one index entry pointing into
   // the block; an entry added later for the same range points elsewhere and stays).
   std::size_t drop = 0;
-  while (blocks_.size() - drop > 1 && (blocks_.size() - drop) * kBlockRows * width_ * sizeof(float) > max_bytes_) {
+  while (blocks_.size() - drop > 1 && (blocks_.size() - drop) * block_bytes(width_) > max_bytes_) {
     Block& b = blocks_[drop++];
     const float* begin = b.rows;
     const float* end = b.rows + kBlockRows * width_;

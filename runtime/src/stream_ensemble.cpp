@@ -36,11 +36,10 @@ void update_running_standardizer(StreamContextState& ctx, const float* unshifted
     ctx.running_m2[i] += delta * (x - ctx.running_mean[i]);
   }
   if (ctx.running_count < def.options.running_warmup_candidates) return;
-  constexpr double kMinStd = 1e-6;
   for (std::size_t i = 0; i < u; ++i) {
     const double sd = std::sqrt(std::max(0.0, ctx.running_m2[i] / n));
     ctx.standardizer.mean[i] = static_cast<float>(ctx.running_mean[i]);
-    ctx.standardizer.scale[i] = sd > kMinStd ? static_cast<float>(1.0 / sd) : 0.f;
+    ctx.standardizer.scale[i] = sd > EffortStandardizer::kMinStd ? static_cast<float>(1.0 / sd) : 0.f;
   }
 }
 

@@ -56,11 +56,9 @@ int bench(labanseg::EditorApp& app, int frames) {
   app.wait_for_jobs(120.0);
   EditorUiState& ui = app.ui();
   EditorDocument& doc = app.doc();
-  if (const ProposalSet* first = doc.proposals(doc.current_method())) {
-    std::printf("first proposals of the take (%s): segmentation %.0f ms\n", doc.current_method().c_str(),
-                first->compute_ms);
-  }
   if (const ProposalSet* set = doc.proposals(doc.current_method())) {
+    std::printf("first proposals of the take (%s): segmentation %.0f ms\n", doc.current_method().c_str(),
+                set->compute_ms);
     if (const ProposalRow* row = set->row(kRowRightArm); row != nullptr && !row->segments.empty()) {
       ui.selection.kind = SelectionKind::kProposal;
       ui.selection.method = doc.current_method();

@@ -178,6 +178,9 @@ class EffortModel {
 // standardisation over the takes, or a take's candidate windows, being classified) and
 // applied as z = (x - mean) * scale with scale = 1 / std (0 for a feature that does not vary).
 struct EffortStandardizer {
+  // Below this std (absolute) a feature is constant for the standardiser: scale 0.
+  static constexpr float kMinStd = 1e-6f;
+
   std::vector<float> mean;
   std::vector<float> scale;
 
@@ -186,9 +189,9 @@ struct EffortStandardizer {
   // Population mean/std over `count` vectors of `dimension` floats (`rows`, row-major).
   // kInvalidArgument when count < 1 or the span is not count x dimension. Allocates only when
   // the dimension changes. A feature whose std is below `min_std` (absolute) gets scale 0.
-  Status compute(Span<const float> rows, int count, int dimension, float min_std = 1e-6f);
+  Status compute(Span<const float> rows, int count, int dimension, float min_std = kMinStd);
   // Uses given statistics (e.g. EffortModel::training_mean/std()).
-  Status set(Span<const float> mean_in, Span<const float> std_in, float min_std = 1e-6f);
+  Status set(Span<const float> mean_in, Span<const float> std_in, float min_std = kMinStd);
   // Standardises `count` vectors in place. kInvalidArgument for a wrong-sized span.
   Status apply(Span<float> rows, int count) const;
 };

@@ -57,8 +57,9 @@ enum class EnsembleStandardization {
 // One cache serves one limb track and one model: the caller keys it (the ensemble clears it
 // when the track's length, padding or the model's input count differ from what it holds, but
 // cannot tell two tracks of the same length apart). Memory: the model's inputs (expanded,
-// 740 floats for the shipped model, ~3 KB) a range, at most max_bytes; a call whose new ranges
-// would pass it empties the cache first and keeps what fits. Not for concurrent calls.
+// 740 floats for the shipped model, ~3 KB) a range, in blocks of 1,024 ranges; after a call,
+// the oldest blocks are dropped while it holds more than max_bytes (the newest block stays
+// whatever its size). Not for concurrent calls.
 class RangeFeatureCache {
  public:
   explicit RangeFeatureCache(std::size_t max_bytes = std::size_t{128} << 20) : max_bytes_(max_bytes) {}
@@ -103,7 +104,7 @@ class RangeFeatureCache {
 
  private:
   static constexpr std::size_t kBlockRows = 1024;
-  static std::uint64_t key(int first, int last);
+  static std::size_t block_bytes(std::size_t width);
   static void free_block(Block& b, std::size_t width);
   std::unordered_map<std::uint64_t, const float*> index_;
   std::vector<Block> blocks_;  // oldest first
