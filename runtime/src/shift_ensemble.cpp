@@ -3,6 +3,7 @@
 #include "net_kernel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <thread>
 #include <unordered_map>
@@ -127,6 +128,13 @@ std::vector<std::int32_t> expanded_inputs(const EffortModel& model) {
     out.insert(out.end(), inputs.begin(), inputs.end());
   }
   return out;
+}
+
+// The plan of the expanded layout: expanded position i reads the model's input expanded[i].
+Status expanded_plan(const EffortModel& model, const std::vector<std::int32_t>& expanded, FeaturePlan& plan) {
+  std::vector<int> indices;
+  for (std::int32_t q : expanded) indices.push_back(model.input_features()[static_cast<std::size_t>(q)]);
+  return plan.build(Span<const int>(indices.data(), indices.size()));
 }
 
 }  // namespace
@@ -304,9 +312,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   const std::vector<std::int32_t> expanded = expanded_inputs(model);
   FeaturePlan plan;
   {
-    std::vector<int> indices;
-    for (std::int32_t q : expanded) indices.push_back(model.input_features()[static_cast<std::size_t>(q)]);
-    const Status st = plan.build(Span<const int>(indices.data(), indices.size()));
+    const Status st = expanded_plan(model, expanded, plan);
     if (st != Status::kOk) return st;
   }
   if (options.cache != nullptr) options.cache->bind(bank.frame_count(), bank.pad_frames(), plan.size());
@@ -407,6 +413,71 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   return Status::kOk;
 }
 
+Status fill_range_cache(const EffortModel& model, const FeatureBank& bank, Span<const CandidateSpan> candidates,
+                        int threads, RangeFeatureCache& cache, const std::atomic<bool>* cancel,
+                        std::size_t* computed) {
+  if (computed != nullptr) *computed = 0;
+  if (model.empty() || threads < 1) return Status::kInvalidArgument;
+  const Status bank_status = model.check_feature_bank();
+  if (bank_status != Status::kOk) return bank_status;
+  const int s = model.max_shift();
+  if (!ranges_fit(bank, candidates, s)) return Status::kInvalidArgument;
+  FeaturePlan plan;
+  {
+    const Status st = expanded_plan(model, expanded_inputs(model), plan);
+    if (st != Status::kOk) return st;
+  }
+  cache.bind(bank.frame_count(), bank.pad_frames(), plan.size());
+  const std::size_t u = plan.size();
+  // Every distinct range the classifiers read that the cache lacks, as many as its budget has
+  // room for (less a partly filled block per worker).
+  std::vector<CandidateSpan> missing;
+  if (!candidates.empty()) {
+    ChunkRanges table;
+    collect_chunk_ranges(candidates, s, table);
+    for (const CandidateSpan& r : table.ranges) {
+      if (cache.find(r.first, r.last) == nullptr) missing.push_back(r);
+    }
+  }
+  const std::size_t parts = static_cast<std::size_t>(threads);
+  const std::size_t room = cache.free_rows();
+  const std::size_t reserve = parts * RangeFeatureCache::kBlockRows;
+  missing.resize(std::min(missing.size(), room > reserve ? room - reserve : 0));
+  // Blocks of 128 ranges (~1 ms), taken in turn by the workers; a cancelled call stops at the
+  // next block and keeps what it computed.
+  constexpr std::size_t kFillBlock = 128;
+  const std::size_t blocks = (missing.size() + kFillBlock - 1) / kFillBlock;
+  std::vector<RangeFeatureCache::Staging> staged;
+  for (std::size_t t = 0; t < parts; ++t) staged.push_back(cache.staging());
+  std::vector<Status> status(parts, Status::kOk);
+  std::vector<std::size_t> count(parts, 0);
+  std::atomic<std::size_t> next{0};
+  auto work = [&](std::size_t t) {
+    for (std::size_t q = next++; q < blocks; q = next++) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
+      const std::size_t r1 = std::min(missing.size(), (q + 1) * kFillBlock);
+      for (std::size_t r = q * kFillBlock; r < r1; ++r) {
+        float* row = staged[t].add(missing[r].first, missing[r].last);
+        status[t] = bank.evaluate_plan(missing[r].first, missing[r].last, plan, Span<float>(row, u));
+        if (status[t] != Status::kOk) return;
+        ++count[t];
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < std::min(parts, blocks); ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& th : pool) th.join();
+  for (Status st : status) {
+    if (st != Status::kOk) return st;  // nothing adopted: the staged rows are freed with `staged`
+  }
+  for (RangeFeatureCache::Staging& stage : staged) cache.adopt(std::move(stage));
+  if (computed != nullptr) {
+    for (std::size_t c : count) *computed += c;
+  }
+  return Status::kOk;
+}
+
 // [SECTION] RangeFeatureCache
 
 std::size_t RangeFeatureCache::block_bytes(std::size_t width) {
@@ -421,6 +492,12 @@ void RangeFeatureCache::free_block(Block& b, std::size_t width) {
 
 std::size_t RangeFeatureCache::bytes() const {
   return blocks_.size() * block_bytes(width_);
+}
+
+std::size_t RangeFeatureCache::free_rows() const {
+  if (width_ == 0) return 0;
+  const std::size_t most = max_bytes_ / block_bytes(width_);
+  return most > blocks_.size() ? (most - blocks_.size()) * kBlockRows : 0;
 }
 
 void RangeFeatureCache::clear() {

@@ -14,6 +14,7 @@
 #include <doctest/doctest.h>
 
 #include "labanseg/authoring/editor_document.h"
+#include "labanseg/authoring/effort_model_builder.h"
 #include "labanseg/authoring/input_error.h"
 #include "labanseg/authoring/synthetic_effort_model.h"
 #include "labanseg/authoring/truth_csv.h"
@@ -60,6 +61,19 @@ bool same_segments(const std::vector<Segment>& a, const std::vector<Segment>& b)
     }
   }
   return true;
+}
+
+// The sample's first n frames.
+std::shared_ptr<const LoadedTake> shortened_sample(int n) {
+  auto shortened = std::make_shared<LoadedTake>();
+  shortened->path = sample_take()->path;
+  shortened->take = sample_take()->take;
+  shortened->take.frame_count = n;
+  shortened->take.local.resize(static_cast<std::size_t>(n) * shortened->take.skeleton.joints.size());
+  shortened->roles = sample_take()->roles;
+  shortened->tracks = make_body_tracks(shortened->take, shortened->roles);
+  shortened->world = forward_kinematics(shortened->take);
+  return shortened;
 }
 
 struct AutosaveDir {
@@ -122,15 +136,7 @@ TEST_CASE("editor document: proposals per arm, merged row = the method's own out
 TEST_CASE("editor document: LMA proposals per arm and merged = the method's own, with heatmaps") {
   // The sample's first 400 frames (13 s) and a model of the paper's sizes (random weights):
   // the editor's per-arm analyses must give exactly `labanseg segment --method lma-paper`.
-  auto shortened = std::make_shared<LoadedTake>();
-  shortened->path = sample_take()->path;
-  shortened->take = sample_take()->take;
-  const int n = 400;
-  shortened->take.frame_count = n;
-  shortened->take.local.resize(static_cast<std::size_t>(n) * shortened->take.skeleton.joints.size());
-  shortened->roles = sample_take()->roles;
-  shortened->tracks = make_body_tracks(shortened->take, shortened->roles);
-  shortened->world = forward_kinematics(shortened->take);
+  const std::shared_ptr<const LoadedTake> shortened = shortened_sample(400);
   const EffortModel model = load_synthetic_effort_model(SyntheticModelShape{});
 
   const ProposalSet set = compute_proposals(*shortened, &model, "lma-paper", {{"sigma_frames", 3.0}});
@@ -154,6 +160,33 @@ TEST_CASE("editor document: LMA proposals per arm and merged = the method's own,
   for (const Segment& s : set.rows[0].segments) CHECK(s.has_effort);
   // Every proposal of an arm is a cell its heatmap evaluated.
   for (const Segment& s : set.rows[0].segments) CHECK(std::isfinite(set.heatmaps[0].band.at(s.start_frame30, s.end_frame30)));
+}
+
+TEST_CASE("editor document: warm_proposals fills lma's range caches; a slider step later gives the method's own") {
+  // The idle-time work after a job (segmentation_jobs.cpp): the range features one step of the
+  // speed-threshold slider up. The proposals there must be exactly a fresh method's.
+  const std::shared_ptr<const LoadedTake> take = shortened_sample(600);
+  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  compute_proposals(*take, &model, "lma", {});
+  const std::size_t warmed = warm_proposals(*take, &model, "lma", {});
+  MESSAGE("ranges warmed one slider step up: " << warmed);
+  CHECK(warmed > 0);
+  CHECK(warm_proposals(*take, &model, "lma", {}) == 0);  // all there now
+  CHECK(warm_proposals(*take, &model, "velocity", {}) == 0);
+  CHECK(warm_proposals(*take, &model, "lma", {{"dense", 1.0}}) == 0);
+
+  const MethodParams moved = {{"pruned_speed_threshold", 1.75}};
+  const ProposalSet set = compute_proposals(*take, &model, "lma", moved);
+  REQUIRE(set.rows.size() == 3);
+  const auto fresh = make_method("lma");  // its own caches, none warmed
+  SegmentationInput in;
+  in.take = &take->take;
+  in.tracks = &take->tracks;
+  in.effort_model = &model;
+  const std::vector<Segment> own = fresh->segment(in, resolve_params(*fresh, moved));
+  CHECK(same_segments(set.rows[2].segments, own));
+  REQUIRE(set.rows[2].segments.size() == own.size());
+  for (std::size_t i = 0; i < own.size(); ++i) CHECK(set.rows[2].segments[i].effort == own[i].effort);
 }
 
 TEST_CASE("editor document: compute_proposals refuses clearly and can be cancelled") {

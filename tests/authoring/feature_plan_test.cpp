@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -25,6 +26,32 @@ std::vector<LimbFrame> arm_86_01() {
   const Take take = load_take(test::data_path("cmu86/86_01.amc"));
   const BodyTracks tracks = make_body_tracks(take, take_roles(take));
   return limb_frames(tracks, Limb::kRightArm);
+}
+
+// Candidate segments 20-100 frames long between any two of `boundaries`.
+std::vector<CandidateSpan> boundary_pairs(const std::vector<int>& boundaries) {
+  std::vector<CandidateSpan> out;
+  for (std::size_t i = 0; i < boundaries.size(); ++i) {
+    for (std::size_t j = i + 1; j < boundaries.size(); ++j) {
+      const int length = boundaries[j] - boundaries[i] + 1;
+      if (length >= 20 && length <= 100) out.push_back({boundaries[i], boundaries[j]});
+    }
+  }
+  return out;
+}
+
+// Two candidate sets sharing most of their boundaries, as when the pruned search's speed
+// threshold moves: B drops every fifth boundary of A and adds a few of its own (700 frames).
+void two_candidate_sets(std::vector<CandidateSpan>& set_a, std::vector<CandidateSpan>& set_b) {
+  std::vector<int> a_frames, b_frames;
+  for (int f = 10; f < 690; f += 23) a_frames.push_back(f);
+  for (std::size_t i = 0; i < a_frames.size(); ++i) {
+    if (i % 5 != 4) b_frames.push_back(a_frames[i]);
+  }
+  for (int f : {131, 402, 577}) b_frames.push_back(f);
+  std::sort(b_frames.begin(), b_frames.end());
+  set_a = boundary_pairs(a_frames);
+  set_b = boundary_pairs(b_frames);
 }
 
 bool close(float a, float b, float relative) {
@@ -179,26 +206,8 @@ TEST_CASE("a range-feature cache changes no result, across candidate sets, evict
   const int s = model.max_shift();
   FeatureBank bank;
   REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), s) == Status::kOk);
-  // Two candidate sets sharing most of their boundaries, as when the pruned search's speed
-  // threshold moves: B drops every fifth boundary of A and adds a few of its own.
-  std::vector<int> a_frames, b_frames;
-  for (int f = 10; f < 690; f += 23) a_frames.push_back(f);
-  for (std::size_t i = 0; i < a_frames.size(); ++i) {
-    if (i % 5 != 4) b_frames.push_back(a_frames[i]);
-  }
-  for (int f : {131, 402, 577}) b_frames.push_back(f);
-  std::sort(b_frames.begin(), b_frames.end());
-  auto pairs = [](const std::vector<int>& boundaries) {
-    std::vector<CandidateSpan> out;
-    for (std::size_t i = 0; i < boundaries.size(); ++i) {
-      for (std::size_t j = i + 1; j < boundaries.size(); ++j) {
-        const int length = boundaries[j] - boundaries[i] + 1;
-        if (length >= 20 && length <= 100) out.push_back({boundaries[i], boundaries[j]});
-      }
-    }
-    return out;
-  };
-  const std::vector<CandidateSpan> set_a = pairs(a_frames), set_b = pairs(b_frames);
+  std::vector<CandidateSpan> set_a, set_b;
+  two_candidate_sets(set_a, set_b);
   REQUIRE(set_a.size() > 40);
   REQUIRE(set_b.size() > 40);
 
@@ -250,4 +259,59 @@ TEST_CASE("a range-feature cache changes no result, across candidate sets, evict
                                   cached_other) == Status::kOk);
   same(cached_other, plain_other);
   CHECK(cache.ranges() < after_a);  // emptied, then holds the new track's ranges only
+}
+
+TEST_CASE("fill_range_cache warms a cache: the ensemble then computes no range, and every number stays") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  std::vector<LimbFrame> frames = arm_86_01();
+  frames.resize(700);
+  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  FeatureBank bank;
+  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) == Status::kOk);
+  std::vector<CandidateSpan> set_a, set_b;
+  two_candidate_sets(set_a, set_b);
+  std::vector<CandidateSpan> both = set_a;  // what a slider step up reaches: a superset of both
+  both.insert(both.end(), set_b.begin(), set_b.end());
+  auto span = [](const std::vector<CandidateSpan>& v) { return Span<const CandidateSpan>(v.data(), v.size()); };
+
+  RangeFeatureCache cache;
+  std::size_t computed = 0;
+  REQUIRE(fill_range_cache(model, bank, span(both), 2, cache, nullptr, &computed) == Status::kOk);
+  const std::size_t kept = cache.ranges();
+  MESSAGE("warmed " << kept << " ranges (" << computed << " computed) for " << both.size() << " candidates");
+  CHECK(kept > set_a.size() * 60);
+  CHECK(computed == kept);  // each distinct range once
+  REQUIRE(fill_range_cache(model, bank, span(set_b), 1, cache, nullptr, &computed) == Status::kOk);
+  CHECK(computed == 0);  // all there already
+
+  EnsembleOptions options;
+  options.threads = 2;
+  EnsembleResult plain, warmed;
+  REQUIRE(evaluate_shift_ensemble(model, bank, span(set_b), options, plain) == Status::kOk);
+  options.cache = &cache;
+  REQUIRE(evaluate_shift_ensemble(model, bank, span(set_b), options, warmed) == Status::kOk);
+  CHECK(cache.ranges() == kept);  // the ensemble found every row: it computed (and added) none
+  CHECK(warmed.deviation == plain.deviation);
+  CHECK(warmed.mean_outputs == plain.mean_outputs);
+  CHECK(warmed.label_agreement == plain.label_agreement);
+
+  // A budget smaller than the candidates' rows: it stops short of it and drops nothing.
+  RangeFeatureCache small(std::size_t{16} << 20);
+  REQUIRE(fill_range_cache(model, bank, span(both), 2, small) == Status::kOk);
+  CHECK(small.ranges() > 0);
+  CHECK(small.ranges() < kept);
+  CHECK(small.bytes() <= std::size_t{16} << 20);
+
+  // Cancelled before it starts: nothing computed, not an error.
+  const std::atomic<bool> cancel{true};
+  RangeFeatureCache untouched;
+  REQUIRE(fill_range_cache(model, bank, span(both), 2, untouched, &cancel, &computed) == Status::kOk);
+  CHECK(computed == 0);
+  CHECK(untouched.ranges() == 0);
+
+  // A candidate whose shifted ranges would leave the padded track: refused, as by the ensemble.
+  const std::vector<CandidateSpan> outside = {{-20, 40}};
+  CHECK(fill_range_cache(model, bank, span(outside), 1, untouched) == Status::kInvalidArgument);
+  const std::vector<CandidateSpan> too_short = {{100, 105}};
+  CHECK(fill_range_cache(model, bank, span(too_short), 1, untouched) == Status::kInvalidArgument);
 }

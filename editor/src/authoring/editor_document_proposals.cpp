@@ -38,6 +38,19 @@ LimbHeatmap heatmap_of(LmaLimbAnalysis&& a, bool dense) {
   return h;
 }
 
+// What the editor's methods read: the take's tracks, the model, every core, and `repeated`.
+SegmentationInput editor_input(const LoadedTake& take, const EffortModel* model) {
+  SegmentationInput input;
+  input.take = &take.take;
+  input.tracks = &take.tracks;
+  input.effort_model = model;
+  // The worker thread's limbs are analysed one after the other, each on every core (the UI
+  // thread only draws while it waits).
+  input.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  input.repeated = true;  // the animator moves a slider: lma keeps the take's range features
+  return input;
+}
+
 }  // namespace
 
 ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
@@ -59,14 +72,7 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   out.method = method;
   out.params = resolve_params(*m, params);
 
-  SegmentationInput input;
-  input.take = &take.take;
-  input.tracks = &take.tracks;
-  input.effort_model = model;
-  // The worker thread's limbs are analysed one after the other, each on every core (the UI
-  // thread only draws while it waits).
-  input.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  input.repeated = true;  // the animator moves a slider: lma keeps the take's range features
+  const SegmentationInput input = editor_input(take, model);
   // Long gaps of the take (track_gaps.h): the LMA analyses skip them, and no row proposes across one.
   const std::vector<CandidateSpan> gaps = gap_spans(long_gaps(take.tracks));
 
@@ -170,6 +176,20 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   out.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+std::size_t warm_proposals(const LoadedTake& take, const EffortModel* model, const std::string& method,
+                           const MethodParams& params, const std::atomic<bool>* cancel) {
+  if (method != "lma" || model == nullptr) return 0;
+  const SegmentationMethod* m = shared_method(method);
+  MethodParams next = resolve_params(*m, params);
+  if (next.at("dense") >= 0.5) return 0;
+  for (const ParamSpec& spec : m->params()) {
+    if (spec.name == "pruned_speed_threshold") {
+      next[spec.name] = std::min(spec.max_value, next[spec.name] + spec.step);
+    }
+  }
+  return warm_lma_range_features(editor_input(take, model), next, cancel);
 }
 
 }  // namespace labanseg

@@ -60,25 +60,33 @@ std::vector<CandidateSpan> pruned_candidates(const SegmentBand& band, const std:
   return out;
 }
 
-// The ensemble's mean Effort of the windows before and after every boundary frame, standardised
-// over those windows (the take's test-time statistics of short windows).
-void boundary_effort(const EffortModel& model, const FeatureBank& bank, int n, const LmaOptions& options,
-                     LmaLimbAnalysis& a) {
-  const int w = options.effort_window_frames;
-  const std::size_t m = a.candidate_frames.size();
-  a.boundary_before.assign(m * kEffortOutputCount, std::nanf(""));
-  a.boundary_after.assign(m * kEffortOutputCount, std::nanf(""));
-  std::vector<CandidateSpan> windows;
-  std::vector<std::pair<std::size_t, bool>> slot;  // (boundary, after?)
+// The windows [m - W, m - 1] and [m + 1, m + W] around each boundary frame m (clipped to the
+// take's n frames; too short ones left out), with (boundary, after?) of each.
+void boundary_windows(const EffortModel& model, int n, const std::vector<int>& candidate_frames, int w,
+                      std::vector<CandidateSpan>& windows, std::vector<std::pair<std::size_t, bool>>& slot) {
+  windows.clear();
+  slot.clear();
   // Every shifted range of a window must keep >= 2 frames (ranges_fit of the ensemble).
   const int shortest = std::max(2 * model.max_shift() + 2, (w + 1) / 2);
-  for (std::size_t k = 0; k < m; ++k) {
-    const int f = a.candidate_frames[k];
+  for (std::size_t k = 0; k < candidate_frames.size(); ++k) {
+    const int f = candidate_frames[k];
     const int b0 = std::max(0, f - w), b1 = f - 1;
     if (b1 - b0 + 1 >= shortest) windows.push_back({b0, b1}), slot.push_back({k, false});
     const int a0 = f + 1, a1 = std::min(n - 1, f + w);
     if (a1 - a0 + 1 >= shortest) windows.push_back({a0, a1}), slot.push_back({k, true});
   }
+}
+
+// The ensemble's mean Effort of the windows before and after every boundary frame, standardised
+// over those windows (the take's test-time statistics of short windows).
+void boundary_effort(const EffortModel& model, const FeatureBank& bank, int n, const LmaOptions& options,
+                     LmaLimbAnalysis& a) {
+  const std::size_t m = a.candidate_frames.size();
+  a.boundary_before.assign(m * kEffortOutputCount, std::nanf(""));
+  a.boundary_after.assign(m * kEffortOutputCount, std::nanf(""));
+  std::vector<CandidateSpan> windows;
+  std::vector<std::pair<std::size_t, bool>> slot;  // (boundary, after?)
+  boundary_windows(model, n, a.candidate_frames, options.effort_window_frames, windows, slot);
   if (windows.size() < 2) return;
   EnsembleOptions eo;
   eo.standardization = options.standardization;
@@ -95,6 +103,41 @@ void boundary_effort(const EffortModel& model, const FeatureBank& bank, int n, c
   }
 }
 
+// The limb's candidate segments (and, pruned, the boundary frames they join), long gaps left out.
+void limb_candidates(const std::vector<LimbFrame>& frames, const LmaOptions& options, const SegmentBand& band,
+                     std::vector<int>& candidate_frames, std::vector<CandidateSpan>& candidates) {
+  if (options.search == SearchMode::kDense) {
+    candidates = dense_candidates(band);
+  } else {
+    candidate_frames = pruned_boundaries(frames, options);
+    candidates = pruned_candidates(band, candidate_frames);
+  }
+  if (!options.gaps.empty()) {
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                    [&](const CandidateSpan& c) { return overlaps_gap(c.first, c.last, options.gaps); }),
+                     candidates.end());
+  }
+}
+
+void check_limb_input(const EffortModel& model, int n) {
+  if (n < kMinSegmentFrames) {
+    throw InputError("the take has " + std::to_string(n) + " frames at 30 Hz; segmentation needs at least " +
+                     std::to_string(kMinSegmentFrames) + " (0.67 s)");
+  }
+  std::string message;
+  if (model.check_feature_bank(&message) != Status::kOk) throw InputError(message);
+}
+
+// options.feature_bank when given, else `local` prepared for the track.
+const FeatureBank& limb_bank(const EffortModel& model, const std::vector<LimbFrame>& frames, const LmaOptions& options,
+                             FeatureBank& local) {
+  if (options.feature_bank != nullptr) return *options.feature_bank;
+  if (local.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) != Status::kOk) {
+    throw InputError("feature bank: cannot prepare the limb track");
+  }
+  return local;
+}
+
 }  // namespace
 
 double deviation_confidence(const std::vector<float>& sorted, float d) {
@@ -106,31 +149,14 @@ double deviation_confidence(const std::vector<float>& sorted, float d) {
 LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
                                  Limb limb, const LmaOptions& options) {
   const int n = static_cast<int>(frames.size());
-  if (n < kMinSegmentFrames) {
-    throw InputError("the take has " + std::to_string(n) + " frames at 30 Hz; segmentation needs at least " +
-                     std::to_string(kMinSegmentFrames) + " (0.67 s)");
-  }
-  std::string message;
-  if (model.check_feature_bank(&message) != Status::kOk) throw InputError(message);
+  check_limb_input(model, n);
 
   LmaLimbAnalysis a;
   a.limb = limb;
   a.band = SegmentBand(n, kMinSegmentFrames, std::max(kMinSegmentFrames, options.max_segment_frames));
-  FeatureBank bank;
-  if (bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) != Status::kOk) {
-    throw InputError("feature bank: cannot prepare the limb track");
-  }
-  if (options.search == SearchMode::kDense) {
-    a.candidates = dense_candidates(a.band);
-  } else {
-    a.candidate_frames = pruned_boundaries(frames, options);
-    a.candidates = pruned_candidates(a.band, a.candidate_frames);
-  }
-  if (!options.gaps.empty()) {
-    a.candidates.erase(std::remove_if(a.candidates.begin(), a.candidates.end(),
-                                      [&](const CandidateSpan& c) { return overlaps_gap(c.first, c.last, options.gaps); }),
-                       a.candidates.end());
-  }
+  FeatureBank local;
+  const FeatureBank& bank = limb_bank(model, frames, options, local);
+  limb_candidates(frames, options, a.band, a.candidate_frames, a.candidates);
   if (a.candidates.empty()) return a;  // no candidate pair fits the length range
 
   EnsembleOptions ensemble;
@@ -182,6 +208,30 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
     a.segments.push_back(seg);
   }
   return a;
+}
+
+std::size_t warm_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames, const LmaOptions& options,
+                          const std::atomic<bool>* cancel) {
+  if (options.feature_cache == nullptr || options.search != SearchMode::kPruned) return 0;
+  const int n = static_cast<int>(frames.size());
+  check_limb_input(model, n);
+  const SegmentBand band(n, kMinSegmentFrames, std::max(kMinSegmentFrames, options.max_segment_frames));
+  FeatureBank local;
+  const FeatureBank& bank = limb_bank(model, frames, options, local);
+  std::vector<int> candidate_frames;
+  std::vector<CandidateSpan> spans;
+  limb_candidates(frames, options, band, candidate_frames, spans);
+  if (options.effort_window_frames > 0) {
+    std::vector<CandidateSpan> windows;
+    std::vector<std::pair<std::size_t, bool>> slot;
+    boundary_windows(model, n, candidate_frames, options.effort_window_frames, windows, slot);
+    if (windows.size() >= 2) spans.insert(spans.end(), windows.begin(), windows.end());
+  }
+  std::size_t computed = 0;
+  const Status s = fill_range_cache(model, bank, Span<const CandidateSpan>(spans.data(), spans.size()),
+                                    options.threads, *options.feature_cache, cancel, &computed);
+  if (s != Status::kOk) throw InputError(std::string("shift ensemble (warming the range cache): ") + status_message(s));
+  return computed;
 }
 
 }  // namespace labanseg

@@ -192,6 +192,23 @@ class ScoredLmaMethod : public SegmentationMethod {
     return out;
   }
 
+  std::size_t warm(const SegmentationInput& input, const MethodParams& params, const std::atomic<bool>* cancel) const {
+    if (input.effort_model == nullptr || !input.repeated) return 0;
+    const BodyTracks& tracks = require_tracks(input, name());
+    LmaOptions options = limb_analysis_options(input, params, tracks);
+    std::size_t computed = 0;
+    for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
+      const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
+      const std::shared_ptr<FeatureCacheSlot> slot = feature_cache_for(limb_key(input, params, options, frames, limb));
+      std::unique_lock<std::mutex> hold(slot->mutex, std::try_to_lock);
+      if (!hold.owns_lock()) continue;  // an analysis of the track runs now
+      computed += warm_limb_lma(*input.effort_model, frames, slot->bind(options, frames, input.effort_model->max_shift()),
+                                cancel);
+    }
+    return computed;
+  }
+
  private:
   struct LimbScore {
     Limb limb = Limb::kRightArm;
@@ -246,11 +263,28 @@ class ScoredLmaMethod : public SegmentationMethod {
   // the track read are computed. The first analysis (opening a take) fills it, which costs
   // the memory's first touch (measured on CMU 86_01 here: 0.3 -> 1.1 s for the four limbs;
   // changes after it 0.3 -> ~0.1 s without the editor drawing). 4 tracks (one take's limbs) of
-  // at most 128 MB each (~45,000 ranges; 86_01's limbs read 14,000-31,000: ~300 MB in all).
+  // at most 256 MB each (~90,000 ranges; 86_01's limbs read 14,000-31,000 at the default
+  // threshold, and the editor's idle-time warm-up (warm()) adds those one slider step up: at
+  // 128 MB it had no room, and the current candidates' rows were the oldest to go).
   struct FeatureCacheSlot {
     CacheKey track;  // the track fields only (tracks, model, frames, fingerprint, limb)
-    std::mutex mutex;  // held while an analysis reads or fills the cache
-    RangeFeatureCache cache{std::size_t{128} << 20};
+    std::mutex mutex;  // held while an analysis reads or fills the cache (and the bank)
+    RangeFeatureCache cache{std::size_t{256} << 20};
+    FeatureBank bank;  // the track's, prepared by the first analysis (1.8-5 ms a limb on 86_01)
+    bool bank_ready = false;
+
+    // Options for an analysis of `frames` through this slot (the caller holds `mutex`).
+    LmaOptions bind(LmaOptions options, const std::vector<LimbFrame>& frames, int max_shift) {
+      if (!bank_ready) {
+        if (bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), max_shift) != Status::kOk) {
+          throw InputError("feature bank: cannot prepare the limb track");
+        }
+        bank_ready = true;
+      }
+      options.feature_cache = &cache;
+      options.feature_bank = &bank;
+      return options;
+    }
   };
   static constexpr std::size_t kFeatureCaches = 4;
 
@@ -275,6 +309,25 @@ class ScoredLmaMethod : public SegmentationMethod {
     return f;
   }
 
+  // The analysis options of every limb for `params` (the Effort windows only when a pair term reads them).
+  static LmaOptions limb_analysis_options(const SegmentationInput& input, const MethodParams& params,
+                                          const BodyTracks& tracks) {
+    const bool effort_windows = param(params, std::string("w_") + pair_term_name(PairTerm::kEffortChange)) != 0.0 ||
+                                param(params, std::string("w_") + pair_term_name(PairTerm::kEffortContrast)) != 0.0;
+    LmaOptions options = lma_options(params, input.threads);
+    options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
+    options.max_segment_frames = static_cast<int>(std::lround(param(params, "max_length_s") * 30.0));
+    options.gaps = gap_spans(long_gaps(tracks));  // no candidate across a long gap (track_gaps.h)
+    return options;
+  }
+
+  static CacheKey limb_key(const SegmentationInput& input, const MethodParams& params, const LmaOptions& options,
+                           const std::vector<LimbFrame>& frames, Limb limb) {
+    return CacheKey{input.tracks, input.effort_model, frames.size(), fingerprint(frames), limb,
+                    options.pruned_speed_threshold, param(params, "dense"), options.effort_window_frames,
+                    options.max_segment_frames};
+  }
+
   std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {
     if (input.effort_model == nullptr) throw InputError("method lma needs an Effort model (--model FILE)");
     const BodyTracks& tracks = require_tracks(input, name());
@@ -283,13 +336,7 @@ class ScoredLmaMethod : public SegmentationMethod {
       weights[static_cast<std::size_t>(t)] =
           param(params, std::string("w_") + pair_term_name(static_cast<PairTerm>(t)));
     }
-    const bool effort_windows =
-        weights[static_cast<std::size_t>(PairTerm::kEffortChange)] != 0.0 ||
-        weights[static_cast<std::size_t>(PairTerm::kEffortContrast)] != 0.0;
-    LmaOptions options = lma_options(params, input.threads);
-    options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
-    options.max_segment_frames = static_cast<int>(std::lround(param(params, "max_length_s") * 30.0));
-    options.gaps = gap_spans(long_gaps(tracks));  // no candidate across a long gap (track_gaps.h)
+    const LmaOptions options = limb_analysis_options(input, params, tracks);
     const std::vector<Limb> limbs = selected_limbs(tracks, param(params, "limbs"), param(params, "arm"));
     const std::vector<double> body_speed = weights[static_cast<std::size_t>(PairTerm::kBodyDepth)] != 0.0
                                                ? whole_body_speed(tracks, limbs, options.speed_sigma_s)
@@ -298,9 +345,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     PairTerms all_terms;
     for (Limb limb : limbs) {
       const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
-      const CacheKey key{&tracks, input.effort_model, frames.size(), fingerprint(frames), limb,
-                         options.pruned_speed_threshold, param(params, "dense"), options.effort_window_frames,
-                         options.max_segment_frames};
+      const CacheKey key = limb_key(input, params, options, frames, limb);
       CacheEntry entry;
       {
         std::lock_guard<std::mutex> lock(cache_mutex_);
@@ -314,8 +359,8 @@ class ScoredLmaMethod : public SegmentationMethod {
         const std::shared_ptr<FeatureCacheSlot> slot = input.repeated ? feature_cache_for(key) : nullptr;
         std::unique_lock<std::mutex> hold;
         if (slot) hold = std::unique_lock<std::mutex>(slot->mutex, std::try_to_lock);
-        LmaOptions limb_options = options;
-        if (hold.owns_lock()) limb_options.feature_cache = &slot->cache;
+        const LmaOptions limb_options =
+            hold.owns_lock() ? slot->bind(options, frames, input.effort_model->max_shift()) : options;
         auto analysis =
             std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, limb_options));
         if (hold.owns_lock()) hold.unlock();
@@ -489,6 +534,11 @@ std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input,
                                                  std::vector<Segment>* segments) {
   // The shared instance, so that the picture reuses the limb analyses its segmentation cached.
   return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->picture(input, params, segments);
+}
+
+std::size_t warm_lma_range_features(const SegmentationInput& input, const MethodParams& params,
+                                    const std::atomic<bool>* cancel) {
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->warm(input, params, cancel);
 }
 
 }  // namespace labanseg

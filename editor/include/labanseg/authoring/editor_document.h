@@ -122,6 +122,14 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
                               const ProgressFn& progress = {},
                               const std::atomic<bool>* cancel = nullptr);
 
+// Idle-time work after compute_proposals() with the same arguments: for `lma` in the pruned
+// search, the range features of the candidates one step of the speed-threshold slider up
+// (a superset of every threshold below it) go into the method's range caches, so that moving
+// the slider within that step only runs the nets. Returns the ranges computed (0 for other
+// methods); stops early when `cancel` becomes true. Throws InputError as compute_proposals().
+std::size_t warm_proposals(const LoadedTake& take, const EffortModel* model, const std::string& method,
+                           const MethodParams& params, const std::atomic<bool>* cancel = nullptr);
+
 // [SECTION] Edits --------------------------------------------------------------------------
 
 // A clip the animator accepted: a named span that becomes a state and a glTF clip.

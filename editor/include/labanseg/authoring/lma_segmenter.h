@@ -3,6 +3,8 @@
 // segments. Everything the heatmap picture and the editor show comes from here.
 #pragma once
 
+#include <atomic>
+#include <cstddef>
 #include <vector>
 
 #include "labanseg/authoring/segmentation.h"
@@ -41,6 +43,9 @@ struct LmaOptions {
   // Raw range features kept from earlier analyses of the same limb track (shift_ensemble.h):
   // only ranges it does not hold are computed. nullptr: all are. Same results either way.
   RangeFeatureCache* feature_cache = nullptr;
+  // The limb track's feature bank, prepared (pad_frames >= the model's max_shift) for exactly
+  // these frames and kept by a caller that analyses the track repeatedly. nullptr: prepared here.
+  const FeatureBank* feature_bank = nullptr;
 };
 
 struct LmaLimbAnalysis {
@@ -65,6 +70,15 @@ struct LmaLimbAnalysis {
 LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
                                  Limb limb, const LmaOptions& options);
 
+// Fills options.feature_cache with the raw range features the pruned analysis of this track
+// with these options would read (candidates and Effort windows), without running the nets:
+// the editor calls it in idle time with the threshold a slider may reach next, so that the
+// analysis there reads its rows instead of computing them. Returns how many ranges it
+// computed (0 without a cache or in a dense search); stops early when `cancel` becomes true.
+// Throws InputError as analyse_limb_lma() does.
+std::size_t warm_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames, const LmaOptions& options,
+                          const std::atomic<bool>* cancel = nullptr);
+
 // The options an LMA method's parameters (dense, sigma_frames, rise_threshold,
 // pruned_speed_threshold; see `labanseg segment --method lma-paper`) stand for.
 LmaOptions lma_options(const MethodParams& params, int threads);
@@ -76,6 +90,12 @@ LmaOptions lma_options(const MethodParams& params, int threads);
 // segments. Throws InputError as SegmentationMethod::segment() does.
 std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input, const MethodParams& params,
                                                  std::vector<Segment>* segments = nullptr);
+
+// For `lma` on a take segmented repeatedly (input.repeated): fills each selected limb's range
+// cache (warm_limb_lma) for an analysis with `params`, so that segmenting with them later
+// reads the rows. Returns the ranges computed; stops early when `cancel` becomes true.
+std::size_t warm_lma_range_features(const SegmentationInput& input, const MethodParams& params,
+                                    const std::atomic<bool>* cancel = nullptr);
 
 // Confidence of a segment with deviation `d` among all evaluated candidates: the share of
 // candidates whose deviation is higher (1 = the most agreed-on candidate of the take).

@@ -14,6 +14,7 @@
 // range and candidate, so results do not depend on the thread count or the block size.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
@@ -66,8 +67,12 @@ class RangeFeatureCache {
   RangeFeatureCache(const RangeFeatureCache&) = delete;
   RangeFeatureCache& operator=(const RangeFeatureCache&) = delete;
 
+  static constexpr std::size_t kBlockRows = 1024;  // rows per block (the unit of the budget)
+
   std::size_t ranges() const { return index_.size(); }
   std::size_t bytes() const;
+  // Rows it can take in new blocks before the budget would drop old ones.
+  std::size_t free_rows() const;
   void clear();
 
   // For evaluate_shift_ensemble(). The row of (first, last), nullptr when not kept.
@@ -103,7 +108,6 @@ class RangeFeatureCache {
   ~RangeFeatureCache();
 
  private:
-  static constexpr std::size_t kBlockRows = 1024;
   static std::size_t block_bytes(std::size_t width);
   static void free_block(Block& b, std::size_t width);
   std::unordered_map<std::uint64_t, const float*> index_;
@@ -131,6 +135,17 @@ struct EnsembleOptions {
 Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank,
                                Span<const CandidateSpan> candidates, const EnsembleOptions& options,
                                EnsembleResult& out);
+
+// Computes into `cache` the raw features of every range the classifiers of `candidates` would
+// read and the cache does not hold yet, without running the nets: an editor warms the cache
+// with the candidates a slider may reach next, so that evaluate_shift_ensemble() on them then
+// only reads rows. On `threads` threads; stops early (keeping what it computed, returning kOk)
+// when `cancel` becomes true. `computed` (optional) receives how many ranges it computed. The
+// cache's byte budget is kept without dropping anything: the call stops adding rows before
+// the budget is reached. Errors as there.
+Status fill_range_cache(const EffortModel& model, const FeatureBank& bank, Span<const CandidateSpan> candidates,
+                        int threads, RangeFeatureCache& cache, const std::atomic<bool>* cancel = nullptr,
+                        std::size_t* computed = nullptr);
 
 // Test-time standardiser over the unshifted windows of `candidates` (the model's inputs):
 // population mean and std, in one pass over blocks of candidates (memory: one block's
