@@ -17,6 +17,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -163,6 +164,9 @@ class SegmentationJobs {
   std::string stage() const;
   // Blocks until no job is queued or running (tests, --screenshot); false after `timeout_s`.
   bool wait_idle(double timeout_s);
+  // Called on the worker thread after each job ends (a result to poll, or a cancelled job):
+  // the editor wakes its event loop with it. Set it before the first request.
+  void set_on_job_end(std::function<void()> fn);
 
  private:
   struct Request {
@@ -177,11 +181,13 @@ class SegmentationJobs {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   bool has_request_ = false, running_ = false, quit_ = false;
+  bool warming_ = false;  // after a job: warm_proposals() for the next slider step (cancellable)
   Request pending_;
   std::vector<Result> done_;
   std::atomic<bool> cancel_{false};
   std::atomic<float> progress_{0.f};
   std::string stage_;
+  std::function<void()> on_job_end_;
   std::thread worker_;
 };
 

@@ -154,6 +154,7 @@ EditorApp::EditorApp(EditorOptions options) : options_(std::move(options)) {
   renderer_ = make_gl_editor_renderer();
   ui_.renderer = renderer_.get();
   jobs_ = std::make_unique<SegmentationJobs>();
+  jobs_->set_on_job_end([] { glfwPostEmptyEvent(); });  // the paced loop draws the result at once
   recent_.load();
   load_effort_model();
   last_time_ = now_s();
@@ -328,9 +329,26 @@ bool EditorApp::export_glb(const std::string& path) {
 
 // [SECTION] Frame
 
+void EditorApp::wait_for_events() {
+  // While proposals compute on a machine with few cores, a frame with no input waits for one,
+  // for the job's end (it posts an empty event) or for 1 / kJobFramesPerSecond s: with a
+  // software rasteriser (llvmpipe) the drawing alone takes every core it is given, and the
+  // job would wait behind it. Input is answered at once; playback goes on at that rate.
+  constexpr double kJobFramesPerSecond = 15.0;
+  constexpr unsigned kPacedBelowCores = 4;
+  const double since = now_s() - frame_start_s_;
+  if (jobs_->busy() && std::thread::hardware_concurrency() < kPacedBelowCores &&
+      since < 1.0 / kJobFramesPerSecond) {
+    glfwWaitEventsTimeout(1.0 / kJobFramesPerSecond - since);
+  } else {
+    glfwPollEvents();
+  }
+  frame_start_s_ = now_s();
+}
+
 void EditorApp::frame(const InputHook& hook) {
+  wait_for_events();
   const auto cpu0 = std::chrono::steady_clock::now();
-  glfwPollEvents();
   const double t = now_s();
   const double dt = options_.headless ? 1.0 / 30.0 : std::min(0.1, t - last_time_);
   last_time_ = t;

@@ -88,6 +88,7 @@ class EditorApp {
   void tick_autosave(double now);
   void capture(const std::string& path, const std::string& panel_prefix);
   void fail(const std::string& message);
+  void wait_for_events();  // one frame's events: polled, or waited for while a job runs
   static void drop_callback(GLFWwindow* window, int count, const char** paths);
 
   EditorOptions options_;
@@ -102,6 +103,7 @@ class EditorApp {
   std::string last_error_;
   std::string screenshot_path_, screenshot_prefix_;
   double last_time_ = 0.0;
+  double frame_start_s_ = 0.0;  // glfwGetTime() when the last frame began (after its events)
   double dirty_since_ = -1.0;
   std::uint64_t autosave_seen_revision_ = 0;
   int autosaves_ = 0;

@@ -25,7 +25,7 @@ void SegmentationJobs::request(std::shared_ptr<const LoadedTake> take,
     std::lock_guard<std::mutex> lock(mutex_);
     pending_ = Request{std::move(take), std::move(model), method, params, generation};
     has_request_ = true;
-    if (running_) cancel_ = true;
+    if (running_ || warming_) cancel_ = true;
   }
   wake_.notify_all();
 }
@@ -55,6 +55,11 @@ bool SegmentationJobs::wait_idle(double timeout_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return true;
+}
+
+void SegmentationJobs::set_on_job_end(std::function<void()> fn) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  on_job_end_ = std::move(fn);
 }
 
 void SegmentationJobs::run() {
@@ -87,11 +92,28 @@ void SegmentationJobs::run() {
     } catch (const std::exception& e) {
       r.error = e.what();
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    running_ = false;
-    // A cancelled job's (empty) result is dropped: a newer request is queued.
-    if (!cancel_ || !r.ok) {
-      if (!has_request_) done_.push_back(std::move(r));
+    std::function<void()> on_end;
+    bool idle = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      running_ = false;
+      // A cancelled job's (empty) result is dropped: a newer request is queued.
+      const bool delivered = (!cancel_ || !r.ok) && !has_request_;
+      idle = delivered && r.ok;
+      if (delivered) done_.push_back(std::move(r));
+      on_end = on_job_end_;
+      warming_ = idle;
+    }
+    if (on_end) on_end();
+    // Nothing queued: the next slider step's work, until a request cancels it.
+    if (idle) {
+      try {
+        warm_proposals(*req.take, req.model.get(), req.method, req.params, &cancel_);
+      } catch (const std::exception&) {
+        // The job itself succeeded on the same input; a warm-up that fails only leaves work for later.
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      warming_ = false;
     }
   }
 }
