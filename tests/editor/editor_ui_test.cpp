@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <imgui.h>
 
 #include "editor_app.h"
+#include "labanseg/authoring/effort_model_builder.h"
 #include "labanseg/authoring/synthetic_effort_model.h"
 #include "labanseg/authoring/truth_csv.h"
 #include "test_data.h"
@@ -207,6 +209,36 @@ TEST_CASE("editor UI: a parameter change re-segments in the background") {
   CHECK(app.doc().proposals("kcs") != nullptr);
   ui.frames(2);
   CHECK(ui.has("row:velocity:both"));  // the other method keeps a merged row
+}
+
+TEST_CASE("editor jobs: each job's end is signalled; the idle warm-up gives way to the next request") {
+  // The editor's loop sleeps while a job runs and is woken by on_job_end; after a job the worker
+  // warms lma's range caches one slider step up until a request cancels that.
+  const auto take = load_take_for_editor(test::source_path("assets/takes/sample.bvh"));
+  const auto model =
+      std::make_shared<const EffortModel>(read_effort_model_file(test::source_path("assets/models/effort.lsm")));
+  std::atomic<int> ends{0};
+  SegmentationJobs jobs;
+  jobs.set_on_job_end([&] { ++ends; });
+  auto signalled = [&](int n) {  // on_job_end runs just after the job stops counting as busy
+    for (int i = 0; i < 1000 && ends.load() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return ends.load() == n;
+  };
+  jobs.request(take, model, "lma", {}, 1);
+  REQUIRE(jobs.wait_idle(120.0));
+  SegmentationJobs::Result r;
+  REQUIRE(jobs.poll(r));
+  CHECK(r.ok);
+  CHECK(r.generation == 1);
+  CHECK(signalled(1));
+  jobs.request(take, model, "lma", {{"pruned_speed_threshold", 1.75}}, 2);  // the warm-up is running now
+  REQUIRE(jobs.wait_idle(120.0));
+  REQUIRE(jobs.poll(r));
+  CHECK(r.ok);
+  CHECK(r.generation == 2);
+  CHECK(r.set.params.at("pruned_speed_threshold") == doctest::Approx(1.75));
+  CHECK(signalled(2));
+  CHECK_FALSE(jobs.poll(r));  // one result per request
 }
 
 TEST_CASE("editor UI: state machine, export, drop a file, screenshot") {

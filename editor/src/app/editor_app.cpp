@@ -331,16 +331,25 @@ bool EditorApp::export_glb(const std::string& path) {
 
 void EditorApp::wait_for_events() {
   // While proposals compute on a machine with few cores, a frame with no input waits for one,
-  // for the job's end (it posts an empty event) or for 1 / kJobFramesPerSecond s: with a
-  // software rasteriser (llvmpipe) the drawing alone takes every core it is given, and the
-  // job would wait behind it. Input is answered at once; playback goes on at that rate.
+  // for the job's end (it posts an empty event), or until the job is kFirstWaitS old and then
+  // 1 / kJobFramesPerSecond s after the last frame: with a software rasteriser (llvmpipe) the
+  // drawing takes every core it is given, and the job would wait behind it. A short job (a
+  // slider step) so gets the cores to itself; a long one (opening a take) shares them. Input
+  // is answered at once.
+  constexpr double kFirstWaitS = 0.25;
   constexpr double kJobFramesPerSecond = 15.0;
   constexpr unsigned kPacedBelowCores = 4;
-  const double since = now_s() - frame_start_s_;
-  if (jobs_->busy() && std::thread::hardware_concurrency() < kPacedBelowCores &&
-      since < 1.0 / kJobFramesPerSecond) {
-    glfwWaitEventsTimeout(1.0 / kJobFramesPerSecond - since);
+  const double now = now_s();
+  if (jobs_->busy() && std::thread::hardware_concurrency() < kPacedBelowCores) {
+    if (job_seen_s_ < 0.0) job_seen_s_ = now;
+    const double until = std::max(frame_start_s_ + 1.0 / kJobFramesPerSecond, job_seen_s_ + kFirstWaitS);
+    if (now < until) {
+      glfwWaitEventsTimeout(until - now);
+    } else {
+      glfwPollEvents();
+    }
   } else {
+    job_seen_s_ = -1.0;
     glfwPollEvents();
   }
   frame_start_s_ = now_s();

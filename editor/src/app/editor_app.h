@@ -104,6 +104,7 @@ class EditorApp {
   std::string screenshot_path_, screenshot_prefix_;
   double last_time_ = 0.0;
   double frame_start_s_ = 0.0;  // glfwGetTime() when the last frame began (after its events)
+  double job_seen_s_ = -1.0;    // when a frame first saw the running job; < 0: none running
   double dirty_since_ = -1.0;
   std::uint64_t autosave_seen_revision_ = 0;
   int autosaves_ = 0;
