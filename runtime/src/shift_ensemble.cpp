@@ -504,21 +504,61 @@ void RangeFeatureCache::clear() {
   for (Block& b : blocks_) free_block(b, width_);
   blocks_.clear();
   index_.clear();
+  std::fill(direct_.begin(), direct_.end(), nullptr);
+  count_ = 0;
 }
 
 RangeFeatureCache::~RangeFeatureCache() {
   clear();
 }
 
+std::ptrdiff_t RangeFeatureCache::direct_index(int first, int last) const {
+  const int f = first + pad_frames_, length = last - first;
+  if (f < 0 || f >= direct_frames_ || length < 0 || length >= kDirectLengths) return -1;
+  return static_cast<std::ptrdiff_t>(f) * kDirectLengths + length;
+}
+
+std::ptrdiff_t RangeFeatureCache::direct_index(std::uint64_t key) const {
+  return direct_index(static_cast<std::int32_t>(key >> 32), static_cast<std::int32_t>(key & 0xffffffffu));
+}
+
 const float* RangeFeatureCache::find(int first, int last) const {
+  const std::ptrdiff_t i = direct_index(first, last);
+  if (i >= 0) return direct_[static_cast<std::size_t>(i)];
   const auto it = index_.find(range_key(first, last));
   return it == index_.end() ? nullptr : it->second;
+}
+
+void RangeFeatureCache::insert(std::uint64_t key, const float* row) {
+  const std::ptrdiff_t i = direct_index(key);
+  if (i >= 0) {
+    const float*& cell = direct_[static_cast<std::size_t>(i)];
+    if (cell == nullptr) cell = row, ++count_;
+  } else if (index_.emplace(key, row).second) {
+    ++count_;
+  }
+}
+
+void RangeFeatureCache::erase_if_in(std::uint64_t key, const float* begin, const float* end) {
+  const std::ptrdiff_t i = direct_index(key);
+  if (i >= 0) {
+    const float*& cell = direct_[static_cast<std::size_t>(i)];
+    if (cell >= begin && cell < end) cell = nullptr, --count_;
+    return;
+  }
+  const auto it = index_.find(key);
+  if (it != index_.end() && it->second >= begin && it->second < end) index_.erase(it), --count_;
 }
 
 void RangeFeatureCache::bind(int frame_count, int pad_frames, std::size_t width) {
   if (frame_count == frame_count_ && pad_frames == pad_frames_ && width == width_) return;
   clear();
   frame_count_ = frame_count, pad_frames_ = pad_frames, width_ = width;
+  // The direct table when it is small enough (a 38 s take at 30 Hz: 2.4 MB); else the map alone.
+  const std::size_t frames = static_cast<std::size_t>(std::max(0, frame_count + 2 * pad_frames));
+  const bool direct = frames * kDirectLengths * sizeof(const float*) <= kMaxDirectBytes;
+  direct_frames_ = direct ? static_cast<int>(frames) : 0;
+  direct_.assign(direct ? frames * kDirectLengths : 0, nullptr);
 }
 
 RangeFeatureCache::Staging RangeFeatureCache::staging() const {
@@ -547,7 +587,7 @@ float* RangeFeatureCache::Staging::add(int first, int last) {
 void RangeFeatureCache::adopt(Staging&& staged) {
   if (staged.width_ != width_) return;  // staged for another binding: its destructor frees it
   for (Block& b : staged.blocks_) {
-    for (std::size_t r = 0; r < b.keys.size(); ++r) index_.emplace(b.keys[r], b.rows + r * width_);
+    for (std::size_t r = 0; r < b.keys.size(); ++r) insert(b.keys[r], b.rows + r * width_);
     blocks_.push_back(std::move(b));
   }
   staged.blocks_.clear();
@@ -558,10 +598,7 @@ void RangeFeatureCache::adopt(Staging&& staged) {
     Block& b = blocks_[drop++];
     const float* begin = b.rows;
     const float* end = b.rows + kBlockRows * width_;
-    for (std::uint64_t k : b.keys) {
-      const auto it = index_.find(k);
-      if (it != index_.end() && it->second >= begin && it->second < end) index_.erase(it);
-    }
+    for (std::uint64_t k : b.keys) erase_if_in(k, begin, end);
     free_block(b, width_);
   }
   blocks_.erase(blocks_.begin(), blocks_.begin() + static_cast<std::ptrdiff_t>(drop));

@@ -302,6 +302,20 @@ TEST_CASE("fill_range_cache warms a cache: the ensemble then computes no range, 
   CHECK(small.ranges() < kept);
   CHECK(small.bytes() <= std::size_t{16} << 20);
 
+  // Candidates longer than the cache's direct table (256 frames): kept in its map, same numbers.
+  const std::vector<CandidateSpan> long_ones = {{40, 400}, {45, 420}, {300, 640}};
+  RangeFeatureCache long_cache;
+  REQUIRE(fill_range_cache(model, bank, span(long_ones), 2, long_cache, nullptr, &computed) == Status::kOk);
+  CHECK(computed == long_cache.ranges());
+  CHECK(computed > 300);
+  options.cache = nullptr;
+  REQUIRE(evaluate_shift_ensemble(model, bank, span(long_ones), options, plain) == Status::kOk);
+  options.cache = &long_cache;
+  REQUIRE(evaluate_shift_ensemble(model, bank, span(long_ones), options, warmed) == Status::kOk);
+  CHECK(long_cache.ranges() == computed);  // found every row
+  CHECK(warmed.mean_outputs == plain.mean_outputs);
+  CHECK(warmed.deviation == plain.deviation);
+
   // Cancelled before it starts: nothing computed, not an error.
   const std::atomic<bool> cancel{true};
   RangeFeatureCache untouched;

@@ -69,7 +69,7 @@ class RangeFeatureCache {
 
   static constexpr std::size_t kBlockRows = 1024;  // rows per block (the unit of the budget)
 
-  std::size_t ranges() const { return index_.size(); }
+  std::size_t ranges() const { return count_; }
   std::size_t bytes() const;
   // Rows it can take in new blocks before the budget would drop old ones.
   std::size_t free_rows() const;
@@ -110,7 +110,18 @@ class RangeFeatureCache {
  private:
   static std::size_t block_bytes(std::size_t width);
   static void free_block(Block& b, std::size_t width);
+  // Where each kept range's row is: a table over (first frame, length) for ranges shorter than
+  // kDirectLengths frames (one load per lookup, the editor's hot path), a map for the others.
+  static constexpr int kDirectLengths = 256;
+  static constexpr std::size_t kMaxDirectBytes = std::size_t{32} << 20;
+  std::ptrdiff_t direct_index(int first, int last) const;  // -1: outside the table
+  std::ptrdiff_t direct_index(std::uint64_t key) const;
+  void insert(std::uint64_t key, const float* row);  // keeps a row already there
+  void erase_if_in(std::uint64_t key, const float* begin, const float* end);
+  std::vector<const float*> direct_;  // (first + pad) x kDirectLengths
+  int direct_frames_ = 0;
   std::unordered_map<std::uint64_t, const float*> index_;
+  std::size_t count_ = 0;  // ranges kept (table and map)
   std::vector<Block> blocks_;  // oldest first
   std::size_t width_ = 0, max_bytes_ = 0;
   int frame_count_ = -1, pad_frames_ = -1;
