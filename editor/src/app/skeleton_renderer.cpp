@@ -157,7 +157,7 @@ std::vector<glm::vec3> bone_mesh() {
 }
 
 // A unit sphere (smooth normals) from latitude/longitude bands.
-std::vector<glm::vec3> sphere_mesh(int bands = 10, int segments = 16) {
+std::vector<glm::vec3> sphere_mesh(int bands = 7, int segments = 12) {
   std::vector<glm::vec3> v;
   auto point = [&](int i, int j) {
     const float th = static_cast<float>(M_PI) * static_cast<float>(i) / static_cast<float>(bands);
