@@ -25,30 +25,6 @@ std::vector<CandidateSpan> dense_candidates(const SegmentBand& band) {
   return out;
 }
 
-// Speed minima below the threshold, plus the take's first and last frames (a motion may start
-// or end there).
-std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options) {
-  const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
-  const int n = static_cast<int>(frames.size());
-  std::vector<int> out = {0};
-  for (int m : local_minima(speed)) {
-    if (speed[static_cast<std::size_t>(m)] < options.pruned_speed_threshold) out.push_back(m);
-  }
-  out.push_back(n - 1);
-  // A long gap ends the motion before it and starts the one after it.
-  for (const CandidateSpan& g : options.gaps) {
-    if (g.first - 1 >= 0) out.push_back(g.first - 1);
-    if (g.last + 1 < n) out.push_back(g.last + 1);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  if (!options.gaps.empty()) {  // a boundary inside a gap bounds no usable candidate
-    out.erase(std::remove_if(out.begin(), out.end(), [&](int f) { return overlaps_gap(f, f, options.gaps); }),
-              out.end());
-  }
-  return out;
-}
-
 std::vector<CandidateSpan> pruned_candidates(const SegmentBand& band, const std::vector<int>& bounds) {
   std::vector<CandidateSpan> out;
   for (std::size_t p = 0; p < bounds.size(); ++p) {
@@ -139,6 +115,28 @@ const FeatureBank& limb_bank(const EffortModel& model, const std::vector<LimbFra
 }
 
 }  // namespace
+
+std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options) {
+  const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
+  const int n = static_cast<int>(frames.size());
+  std::vector<int> out = {0};
+  for (int m : local_minima(speed)) {
+    if (speed[static_cast<std::size_t>(m)] < options.pruned_speed_threshold) out.push_back(m);
+  }
+  out.push_back(n - 1);
+  // A long gap ends the motion before it and starts the one after it.
+  for (const CandidateSpan& g : options.gaps) {
+    if (g.first - 1 >= 0) out.push_back(g.first - 1);
+    if (g.last + 1 < n) out.push_back(g.last + 1);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (!options.gaps.empty()) {  // a boundary inside a gap bounds no usable candidate
+    out.erase(std::remove_if(out.begin(), out.end(), [&](int f) { return overlaps_gap(f, f, options.gaps); }),
+              out.end());
+  }
+  return out;
+}
 
 double deviation_confidence(const std::vector<float>& sorted, float d) {
   if (sorted.empty() || !std::isfinite(d)) return 0.0;

@@ -241,11 +241,14 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::size_t frames = 0;
     double fingerprint = 0.0;  // guards against a new take at a reused address
     Limb limb = Limb::kRightArm;
-    double speed_threshold = 0.0, dense = 0.0;
+    // Pruned search: the boundaries the speed threshold gives (a threshold that moves none of a
+    // limb's reuses its analysis); empty in the dense search.
+    std::vector<int> boundaries;
+    double dense = 0.0;
     int window = 0, max_frames = 0;
     bool operator==(const CacheKey& o) const {
       return tracks == o.tracks && model == o.model && frames == o.frames && fingerprint == o.fingerprint &&
-             limb == o.limb && speed_threshold == o.speed_threshold && dense == o.dense && window == o.window &&
+             limb == o.limb && boundaries == o.boundaries && dense == o.dense && window == o.window &&
              max_frames == o.max_frames;
     }
   };
@@ -289,7 +292,7 @@ class ScoredLmaMethod : public SegmentationMethod {
   static constexpr std::size_t kFeatureCaches = 4;
 
   std::shared_ptr<FeatureCacheSlot> feature_cache_for(const CacheKey& key) const {
-    CacheKey track{key.tracks, key.model, key.frames, key.fingerprint, key.limb};
+    CacheKey track{key.tracks, key.model, key.frames, key.fingerprint, key.limb, {}, 0.0, 0, 0};
     std::lock_guard<std::mutex> lock(cache_mutex_);
     for (const std::shared_ptr<FeatureCacheSlot>& slot : feature_caches_) {
       if (slot->track == track) return slot;
@@ -324,8 +327,8 @@ class ScoredLmaMethod : public SegmentationMethod {
   static CacheKey limb_key(const SegmentationInput& input, const MethodParams& params, const LmaOptions& options,
                            const std::vector<LimbFrame>& frames, Limb limb) {
     return CacheKey{input.tracks, input.effort_model, frames.size(), fingerprint(frames), limb,
-                    options.pruned_speed_threshold, param(params, "dense"), options.effort_window_frames,
-                    options.max_segment_frames};
+                    options.search == SearchMode::kPruned ? pruned_boundaries(frames, options) : std::vector<int>(),
+                    param(params, "dense"), options.effort_window_frames, options.max_segment_frames};
   }
 
   std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {

@@ -70,6 +70,11 @@ struct LmaLimbAnalysis {
 LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
                                  Limb limb, const LmaOptions& options);
 
+// The pruned search's candidate boundaries of a limb track: the end effector's speed minima
+// below options.pruned_speed_threshold, the first and last frames, the frames beside each of
+// options.gaps (none inside one). Sorted, distinct.
+std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options);
+
 // Fills options.feature_cache with the raw range features the pruned analysis of this track
 // with these options would read (candidates and Effort windows), without running the nets:
 // the editor calls it in idle time with the threshold a slider may reach next, so that the
