@@ -240,33 +240,61 @@ Status candidate_statistics(const FeaturePlan& plan, const FeatureBank& bank, Sp
   if (s != Status::kOk) return s;
   const std::size_t blocks = (n + kStatisticsBlock - 1) / kStatisticsBlock;
   std::vector<double> sums(blocks * 2 * u, 0.0);  // per block: u sums, then u sums of squares
-  const std::size_t parts = std::min(blocks, static_cast<std::size_t>(threads));
-  std::vector<Status> status(parts, Status::kOk);
-  auto work = [&](std::size_t t) {
-    std::vector<float> features(kStatisticsBlock * u);
-    for (std::size_t q = t; q < blocks; q += parts) {
-      const std::size_t c0 = q * kStatisticsBlock, c1 = std::min(n, c0 + kStatisticsBlock);
-      status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
-                                 features.data(), cache);
-      if (status[t] != Status::kOk) return;
-      double* sum = &sums[q * 2 * u];
-      double* square = sum + u;
-      for (std::size_t c = 0; c < c1 - c0; ++c) {
-        const float* row = features.data() + c * u;
-        for (std::size_t i = 0; i < u; ++i) {
-          const double d = static_cast<double>(row[i]) - shift[i];
-          sum[i] += d;
-          square[i] += d * d;
-        }
+  // One block's sums from its candidates' features (rows of u floats), in candidate order.
+  auto add_block = [&](std::size_t q, const float* features, std::size_t count) {
+    double* sum = &sums[q * 2 * u];
+    double* square = sum + u;
+    for (std::size_t c = 0; c < count; ++c) {
+      const float* row = features + c * u;
+      for (std::size_t i = 0; i < u; ++i) {
+        const double d = static_cast<double>(row[i]) - shift[i];
+        sum[i] += d;
+        square[i] += d * d;
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& th : pool) th.join();
-  for (Status st : status) {
-    if (st != Status::kOk) return st;
+  const std::size_t workers = static_cast<std::size_t>(threads);
+  if (blocks < workers) {
+    // Fewer blocks than threads (the pruned search: a few hundred candidates): every thread
+    // computes a share of each block's features, then the block is summed as above.
+    std::vector<float> features(kStatisticsBlock * u);
+    for (std::size_t q = 0; q < blocks; ++q) {
+      const std::size_t c0 = q * kStatisticsBlock, count = std::min(n, c0 + kStatisticsBlock) - c0;
+      const std::size_t parts = std::min(workers, count);
+      std::vector<Status> status(parts, Status::kOk);
+      auto share = [&](std::size_t t) {
+        const std::size_t r0 = count * t / parts, r1 = count * (t + 1) / parts;
+        status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0 + r0, r1 - r0),
+                                   nullptr, features.data() + r0 * u, cache);
+      };
+      std::vector<std::thread> pool;
+      for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(share, t);
+      share(0);
+      for (std::thread& th : pool) th.join();
+      for (Status st : status) {
+        if (st != Status::kOk) return st;
+      }
+      add_block(q, features.data(), count);
+    }
+  } else {
+    std::vector<Status> status(workers, Status::kOk);
+    auto work = [&](std::size_t t) {
+      std::vector<float> features(kStatisticsBlock * u);
+      for (std::size_t q = t; q < blocks; q += workers) {
+        const std::size_t c0 = q * kStatisticsBlock, c1 = std::min(n, c0 + kStatisticsBlock);
+        status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
+                                   features.data(), cache);
+        if (status[t] != Status::kOk) return;
+        add_block(q, features.data(), c1 - c0);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& th : pool) th.join();
+    for (Status st : status) {
+      if (st != Status::kOk) return st;
+    }
   }
   out.mean.assign(u, 0.f);
   out.scale.assign(u, 0.f);
@@ -353,6 +381,9 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   if (options.cache != nullptr) {
     for (std::size_t t = 0; t < threads; ++t) staged.push_back(options.cache->staging());
   }
+  // Chunks go to whichever worker is free (their costs differ); each writes only its own
+  // candidates' results, so the order does not change them.
+  std::atomic<std::size_t> next_chunk{0};
   auto work = [&](int t) {
     ChunkRanges table;
     // The block's ranges x width, standardised; grows (uninitialised: every row is written
@@ -360,7 +391,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
     std::vector<float, detail::UninitializedLargePageAllocator<float>> features;
     std::vector<float> net_scratch(detail::net_scratch_size(model));
     std::vector<float> all;  // chunk x shifts x 12
-    for (std::size_t q = static_cast<std::size_t>(t); q < chunks; q += threads) {
+    for (std::size_t q = next_chunk++; q < chunks; q = next_chunk++) {
       const std::size_t c0 = q * chunk, c1 = std::min(n, c0 + chunk);
       const int m = static_cast<int>(c1 - c0);
       collect_chunk_ranges(Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), s, table);
