@@ -11,6 +11,21 @@
 namespace labanseg {
 namespace {
 
+// Runs work(0) on this thread and work(1) ... work(count - 1) on threads of their own, joins
+// them, and returns the first status (in worker order) that is not kOk. count >= 1.
+template <class Work>
+Status run_workers(std::size_t count, const Work& work) {
+  std::vector<Status> status(count, Status::kOk);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < count; ++t) pool.emplace_back([&status, &work, t] { status[t] = work(t); });
+  status[0] = work(0);
+  for (std::thread& th : pool) th.join();
+  for (Status st : status) {
+    if (st != Status::kOk) return st;
+  }
+  return Status::kOk;
+}
+
 // One 64-bit key per frame range (first, last): the chunk's dedupe map and the range cache.
 std::uint64_t range_key(int first, int last) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) | static_cast<std::uint32_t>(last);
@@ -104,6 +119,14 @@ Status range_features(const FeaturePlan& plan, const FeatureBank& bank, Span<con
     }
   }
   return Status::kOk;
+}
+
+// What the ensemble and fill_range_cache() need of their input: a model built for this feature
+// bank (kVersionMismatch otherwise) and candidates whose shifted ranges fit the padded track.
+Status check_candidates(const EffortModel& model, const FeatureBank& bank, Span<const CandidateSpan> candidates) {
+  const Status bank_status = model.check_feature_bank();
+  if (bank_status != Status::kOk) return bank_status;
+  return ranges_fit(bank, candidates, model.max_shift()) ? Status::kOk : Status::kInvalidArgument;
 }
 
 Status model_plan(const EffortModel& model, FeaturePlan& plan) {
@@ -261,40 +284,27 @@ Status candidate_statistics(const FeaturePlan& plan, const FeatureBank& bank, Sp
     for (std::size_t q = 0; q < blocks; ++q) {
       const std::size_t c0 = q * kStatisticsBlock, count = std::min(n, c0 + kStatisticsBlock) - c0;
       const std::size_t parts = std::min(workers, count);
-      std::vector<Status> status(parts, Status::kOk);
-      auto share = [&](std::size_t t) {
+      const Status st = run_workers(parts, [&](std::size_t t) {
         const std::size_t r0 = count * t / parts, r1 = count * (t + 1) / parts;
-        status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0 + r0, r1 - r0),
-                                   nullptr, features.data() + r0 * u, cache);
-      };
-      std::vector<std::thread> pool;
-      for (std::size_t t = 1; t < parts; ++t) pool.emplace_back(share, t);
-      share(0);
-      for (std::thread& th : pool) th.join();
-      for (Status st : status) {
-        if (st != Status::kOk) return st;
-      }
+        return range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0 + r0, r1 - r0), nullptr,
+                              features.data() + r0 * u, cache);
+      });
+      if (st != Status::kOk) return st;
       add_block(q, features.data(), count);
     }
   } else {
-    std::vector<Status> status(workers, Status::kOk);
-    auto work = [&](std::size_t t) {
+    const Status st = run_workers(workers, [&](std::size_t t) {
       std::vector<float> features(kStatisticsBlock * u);
       for (std::size_t q = t; q < blocks; q += workers) {
         const std::size_t c0 = q * kStatisticsBlock, c1 = std::min(n, c0 + kStatisticsBlock);
-        status[t] = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), nullptr,
-                                   features.data(), cache);
-        if (status[t] != Status::kOk) return;
+        const Status bs = range_features(plan, bank, Span<const CandidateSpan>(candidates.data() + c0, c1 - c0),
+                                         nullptr, features.data(), cache);
+        if (bs != Status::kOk) return bs;
         add_block(q, features.data(), c1 - c0);
       }
-    };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work, t);
-    work(0);
-    for (std::thread& th : pool) th.join();
-    for (Status st : status) {
-      if (st != Status::kOk) return st;
-    }
+      return Status::kOk;
+    });
+    if (st != Status::kOk) return st;
   }
   out.mean.assign(u, 0.f);
   out.scale.assign(u, 0.f);
@@ -324,10 +334,9 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
                                Span<const CandidateSpan> candidates, const EnsembleOptions& options,
                                EnsembleResult& out) {
   if (model.empty() || options.threads < 1 || options.chunk_candidates < 1) return Status::kInvalidArgument;
-  const Status bank_status = model.check_feature_bank();
-  if (bank_status != Status::kOk) return bank_status;
+  const Status fit = check_candidates(model, bank, candidates);
+  if (fit != Status::kOk) return fit;
   const int s = model.max_shift();
-  if (!ranges_fit(bank, candidates, s)) return Status::kInvalidArgument;
   const std::size_t n = candidates.size();
   out.deviation.assign(n, 0.f);
   out.mean_outputs.assign(n * kEffortOutputCount, 0.f);
@@ -376,7 +385,6 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
                                      std::max<std::size_t>(4, (n + 8 * threads - 1) / (8 * threads)));
   const std::size_t chunks = (n + chunk - 1) / chunk;
   const std::size_t u = plan.size();
-  std::vector<Status> worker_status(threads, Status::kOk);
   std::vector<RangeFeatureCache::Staging> staged;
   if (options.cache != nullptr) {
     for (std::size_t t = 0; t < threads; ++t) staged.push_back(options.cache->staging());
@@ -384,7 +392,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   // Chunks go to whichever worker is free (their costs differ); each writes only its own
   // candidates' results, so the order does not change them.
   std::atomic<std::size_t> next_chunk{0};
-  auto work = [&](int t) {
+  auto work = [&](std::size_t t) {
     ChunkRanges table;
     // The block's ranges x width, standardised; grows (uninitialised: every row is written
     // before it is read), and is reused by the worker's blocks.
@@ -398,10 +406,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
       if (features.size() < table.ranges.size() * u) features.resize(table.ranges.size() * u);
       const Status st = range_features(plan, bank, Span<const CandidateSpan>(table.ranges), &ez, features.data(),
                                        options.cache, staged.empty() ? nullptr : &staged[static_cast<std::size_t>(t)]);
-      if (st != Status::kOk) {
-        worker_status[static_cast<std::size_t>(t)] = st;
-        return;
-      }
+      if (st != Status::kOk) return st;
       const std::size_t per_candidate = static_cast<std::size_t>(shifts) * kEffortOutputCount;
       all.resize(static_cast<std::size_t>(m) * per_candidate);
       // Classifier by classifier (its weights stay in L1), kNetBatch candidates per weight load.
@@ -432,14 +437,10 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
                   x + (model.unshifted_index() + 1) * kEffortOutputCount, &out.unshifted[g * kEffortOutputCount]);
       }
     }
+    return Status::kOk;
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < options.threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& th : pool) th.join();
-  for (Status st : worker_status) {
-    if (st != Status::kOk) return st;
-  }
+  const Status worker_status = run_workers(threads, work);
+  if (worker_status != Status::kOk) return worker_status;
   for (RangeFeatureCache::Staging& stage : staged) options.cache->adopt(std::move(stage));  // read-only while they ran
   return Status::kOk;
 }
@@ -449,10 +450,9 @@ Status fill_range_cache(const EffortModel& model, const FeatureBank& bank, Span<
                         std::size_t* computed) {
   if (computed != nullptr) *computed = 0;
   if (model.empty() || threads < 1) return Status::kInvalidArgument;
-  const Status bank_status = model.check_feature_bank();
-  if (bank_status != Status::kOk) return bank_status;
+  const Status fit = check_candidates(model, bank, candidates);
+  if (fit != Status::kOk) return fit;
   const int s = model.max_shift();
-  if (!ranges_fit(bank, candidates, s)) return Status::kInvalidArgument;
   FeaturePlan plan;
   {
     const Status st = expanded_plan(model, expanded_inputs(model), plan);
@@ -480,28 +480,22 @@ Status fill_range_cache(const EffortModel& model, const FeatureBank& bank, Span<
   const std::size_t blocks = (missing.size() + kFillBlock - 1) / kFillBlock;
   std::vector<RangeFeatureCache::Staging> staged;
   for (std::size_t t = 0; t < parts; ++t) staged.push_back(cache.staging());
-  std::vector<Status> status(parts, Status::kOk);
   std::vector<std::size_t> count(parts, 0);
   std::atomic<std::size_t> next{0};
-  auto work = [&](std::size_t t) {
+  const Status st = run_workers(std::max<std::size_t>(1, std::min(parts, blocks)), [&](std::size_t t) {
     for (std::size_t q = next++; q < blocks; q = next++) {
-      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return Status::kOk;
       const std::size_t r1 = std::min(missing.size(), (q + 1) * kFillBlock);
       for (std::size_t r = q * kFillBlock; r < r1; ++r) {
         float* row = staged[t].add(missing[r].first, missing[r].last);
-        status[t] = bank.evaluate_plan(missing[r].first, missing[r].last, plan, Span<float>(row, u));
-        if (status[t] != Status::kOk) return;
+        const Status rs = bank.evaluate_plan(missing[r].first, missing[r].last, plan, Span<float>(row, u));
+        if (rs != Status::kOk) return rs;
         ++count[t];
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(parts, blocks); ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& th : pool) th.join();
-  for (Status st : status) {
-    if (st != Status::kOk) return st;  // nothing adopted: the staged rows are freed with `staged`
-  }
+    return Status::kOk;
+  });
+  if (st != Status::kOk) return st;  // nothing adopted: the staged rows are freed with `staged`
   for (RangeFeatureCache::Staging& stage : staged) cache.adopt(std::move(stage));
   if (computed != nullptr) {
     for (std::size_t c : count) *computed += c;

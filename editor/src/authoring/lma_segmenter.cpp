@@ -108,13 +108,17 @@ void check_limb_input(const EffortModel& model, int n) {
 const FeatureBank& limb_bank(const EffortModel& model, const std::vector<LimbFrame>& frames, const LmaOptions& options,
                              FeatureBank& local) {
   if (options.feature_bank != nullptr) return *options.feature_bank;
-  if (local.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) != Status::kOk) {
-    throw InputError("feature bank: cannot prepare the limb track");
-  }
+  prepare_limb_bank(model, frames, local);
   return local;
 }
 
 }  // namespace
+
+void prepare_limb_bank(const EffortModel& model, const std::vector<LimbFrame>& frames, FeatureBank& bank) {
+  if (bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) != Status::kOk) {
+    throw InputError("feature bank: cannot prepare the limb track");
+  }
+}
 
 std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options) {
   const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);

@@ -200,11 +200,10 @@ class ScoredLmaMethod : public SegmentationMethod {
     for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
       if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
       const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
-      const std::shared_ptr<FeatureCacheSlot> slot = feature_cache_for(limb_key(input, params, options, frames, limb));
+      const std::shared_ptr<FeatureCacheSlot> slot = feature_cache_for(track_key(input, frames, limb));
       std::unique_lock<std::mutex> hold(slot->mutex, std::try_to_lock);
       if (!hold.owns_lock()) continue;  // an analysis of the track runs now
-      computed += warm_limb_lma(*input.effort_model, frames, slot->bind(options, frames, input.effort_model->max_shift()),
-                                cancel);
+      computed += warm_limb_lma(*input.effort_model, frames, slot->bind(options, frames, *input.effort_model), cancel);
     }
     return computed;
   }
@@ -277,11 +276,9 @@ class ScoredLmaMethod : public SegmentationMethod {
     bool bank_ready = false;
 
     // Options for an analysis of `frames` through this slot (the caller holds `mutex`).
-    LmaOptions bind(LmaOptions options, const std::vector<LimbFrame>& frames, int max_shift) {
+    LmaOptions bind(LmaOptions options, const std::vector<LimbFrame>& frames, const EffortModel& model) {
       if (!bank_ready) {
-        if (bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), max_shift) != Status::kOk) {
-          throw InputError("feature bank: cannot prepare the limb track");
-        }
+        prepare_limb_bank(model, frames, bank);
         bank_ready = true;
       }
       options.feature_cache = &cache;
@@ -291,8 +288,8 @@ class ScoredLmaMethod : public SegmentationMethod {
   };
   static constexpr std::size_t kFeatureCaches = 4;
 
-  std::shared_ptr<FeatureCacheSlot> feature_cache_for(const CacheKey& key) const {
-    CacheKey track{key.tracks, key.model, key.frames, key.fingerprint, key.limb, {}, 0.0, 0, 0};
+  // `track`: track_key()'s fields only.
+  std::shared_ptr<FeatureCacheSlot> feature_cache_for(const CacheKey& track) const {
     std::lock_guard<std::mutex> lock(cache_mutex_);
     for (const std::shared_ptr<FeatureCacheSlot>& slot : feature_caches_) {
       if (slot->track == track) return slot;
@@ -324,11 +321,25 @@ class ScoredLmaMethod : public SegmentationMethod {
     return options;
   }
 
+  // The track fields of a key (what a FeatureCacheSlot is for).
+  static CacheKey track_key(const SegmentationInput& input, const std::vector<LimbFrame>& frames, Limb limb) {
+    CacheKey key;
+    key.tracks = input.tracks;
+    key.model = input.effort_model;
+    key.frames = frames.size();
+    key.fingerprint = fingerprint(frames);
+    key.limb = limb;
+    return key;
+  }
+
   static CacheKey limb_key(const SegmentationInput& input, const MethodParams& params, const LmaOptions& options,
                            const std::vector<LimbFrame>& frames, Limb limb) {
-    return CacheKey{input.tracks, input.effort_model, frames.size(), fingerprint(frames), limb,
-                    options.search == SearchMode::kPruned ? pruned_boundaries(frames, options) : std::vector<int>(),
-                    param(params, "dense"), options.effort_window_frames, options.max_segment_frames};
+    CacheKey key = track_key(input, frames, limb);
+    if (options.search == SearchMode::kPruned) key.boundaries = pruned_boundaries(frames, options);
+    key.dense = param(params, "dense");
+    key.window = options.effort_window_frames;
+    key.max_frames = options.max_segment_frames;
+    return key;
   }
 
   std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {
@@ -359,11 +370,12 @@ class ScoredLmaMethod : public SegmentationMethod {
       if (!entry.analysis) {
         // When the take is segmented repeatedly: the track's feature cache, unless another
         // analysis of the same track holds it now.
-        const std::shared_ptr<FeatureCacheSlot> slot = input.repeated ? feature_cache_for(key) : nullptr;
+        const std::shared_ptr<FeatureCacheSlot> slot =
+            input.repeated ? feature_cache_for(track_key(input, frames, limb)) : nullptr;
         std::unique_lock<std::mutex> hold;
         if (slot) hold = std::unique_lock<std::mutex>(slot->mutex, std::try_to_lock);
         const LmaOptions limb_options =
-            hold.owns_lock() ? slot->bind(options, frames, input.effort_model->max_shift()) : options;
+            hold.owns_lock() ? slot->bind(options, frames, *input.effort_model) : options;
         auto analysis =
             std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, limb_options));
         if (hold.owns_lock()) hold.unlock();

@@ -70,6 +70,10 @@ struct LmaLimbAnalysis {
 LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
                                  Limb limb, const LmaOptions& options);
 
+// Prepares `bank` for a limb track with the padding the model's shifts need (what
+// LmaOptions::feature_bank must hold). Throws InputError when the track cannot be used.
+void prepare_limb_bank(const EffortModel& model, const std::vector<LimbFrame>& frames, FeatureBank& bank);
+
 // The pruned search's candidate boundaries of a limb track: the end effector's speed minima
 // below options.pruned_speed_threshold, the first and last frames, the frames beside each of
 // options.gaps (none inside one). Sorted, distinct.
