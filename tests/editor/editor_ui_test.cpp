@@ -211,9 +211,10 @@ TEST_CASE("editor UI: a parameter change re-segments in the background") {
   CHECK(ui.has("row:velocity:both"));  // the other method keeps a merged row
 }
 
-TEST_CASE("editor jobs: each job's end is signalled; the idle warm-up gives way to the next request") {
+TEST_CASE("editor jobs: each job's end is signalled; the idle warm-up waits for two frames and gives way to the next request") {
   // The editor's loop sleeps while a job runs and is woken by on_job_end; after a job the worker
-  // warms lma's range caches one slider step up until a request cancels that.
+  // warms lma's range caches one slider step up until a request cancels that, but not before
+  // the host began two frames after taking the result (the frame that draws it has the cores).
   const auto take = load_take_for_editor(test::source_path("assets/takes/sample.bvh"));
   const auto model =
       std::make_shared<const EffortModel>(read_effort_model_file(test::source_path("assets/models/effort.lsm")));
@@ -231,7 +232,16 @@ TEST_CASE("editor jobs: each job's end is signalled; the idle warm-up gives way 
   CHECK(r.ok);
   CHECK(r.generation == 1);
   CHECK(signalled(1));
-  jobs.request(take, model, "lma", {{"pruned_speed_threshold", 1.75}}, 2);  // the warm-up is running now
+  auto warm_ups = [&](std::uint64_t n) {
+    for (int i = 0; i < 1000 && jobs.warm_ups_started() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return jobs.warm_ups_started();
+  };
+  jobs.begin_frame();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK(jobs.warm_ups_started() == 0);  // one frame: the one drawing the result
+  jobs.begin_frame();
+  CHECK(warm_ups(1) == 1);
+  jobs.request(take, model, "lma", {{"pruned_speed_threshold", 1.75}}, 2);  // cancels the warm-up
   REQUIRE(jobs.wait_idle(120.0));
   REQUIRE(jobs.poll(r));
   CHECK(r.ok);

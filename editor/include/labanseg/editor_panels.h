@@ -167,6 +167,12 @@ class SegmentationJobs {
   // Called on the worker thread after each job ends (a result to poll, or a cancelled job):
   // the editor wakes its event loop with it. Set it before the first request.
   void set_on_job_end(std::function<void()> fn);
+  // The host calls it once a frame (update_editor does). After a result, the worker warms
+  // lma's range caches for the next slider step (warm_proposals) in idle time; it starts two
+  // frames after the one that took the result, so that the frame drawing it has the cores.
+  void begin_frame();
+  // How many of those warm-ups have started (tests).
+  std::uint64_t warm_ups_started() const;
 
  private:
   struct Request {
@@ -182,6 +188,9 @@ class SegmentationJobs {
   std::condition_variable wake_;
   bool has_request_ = false, running_ = false, quit_ = false;
   bool warming_ = false;  // after a job: warm_proposals() for the next slider step (cancellable)
+  std::uint64_t frames_ = 0;        // begin_frame() calls
+  std::uint64_t taken_frame_ = 0;   // frames_ when poll() last handed out a result
+  std::uint64_t warm_ups_ = 0;
   Request pending_;
   std::vector<Result> done_;
   std::atomic<bool> cancel_{false};
@@ -191,10 +200,14 @@ class SegmentationJobs {
   std::thread worker_;
 };
 
-// Per frame, before drawing: starts a job when the current method or its parameters changed
+// Once a frame, before drawing: starts a job when the current method or its parameters changed
 // since the proposals on show (or none exist), applies finished results, advances playback by
-// `dt_s` seconds. Never blocks.
+// `dt_s` seconds, tells `jobs` a frame began. Never blocks.
 void update_editor(EditorDocument& doc, EditorUiState& ui, SegmentationJobs& jobs, double dt_s);
+// update_editor's job half alone: applies finished results and starts the job a change asks
+// for. A host that waits for events between frames calls it before waiting, so that a job
+// asked for by the last frame is already running (and its end can wake the wait).
+void update_jobs(EditorDocument& doc, EditorUiState& ui, SegmentationJobs& jobs);
 
 // Every panel; with ui.auto_layout they are tiled over the main viewport below
 // ui.menu_bar_height, else each is a normal ImGui window the host places.

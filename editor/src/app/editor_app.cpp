@@ -356,6 +356,9 @@ void EditorApp::wait_for_events() {
 }
 
 void EditorApp::frame(const InputHook& hook) {
+  // The job the last frame's change asks for starts before the wait, so that a frame without
+  // input waits for it and shows its result, instead of drawing beside it on the same cores.
+  update_jobs(doc_, ui_, *jobs_);
   wait_for_events();
   const auto cpu0 = std::chrono::steady_clock::now();
   const double t = now_s();

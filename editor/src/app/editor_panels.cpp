@@ -145,7 +145,7 @@ double now_s() {
 
 }  // namespace
 
-void update_editor(EditorDocument& doc, EditorUiState& ui, SegmentationJobs& jobs, double dt_s) {
+void update_jobs(EditorDocument& doc, EditorUiState& ui, SegmentationJobs& jobs) {
   SegmentationJobs::Result r;
   while (jobs.poll(r)) {
     if (!r.ok) {
@@ -183,7 +183,11 @@ void update_editor(EditorDocument& doc, EditorUiState& ui, SegmentationJobs& job
   ui.job_progress = jobs.progress();
   ui.job_stage = ui.job_running ? jobs.stage() : "";
   if (!ui.job_running) ui.pending_change_time_s = -1.0;
+}
 
+void update_editor(EditorDocument& doc, EditorUiState& ui, SegmentationJobs& jobs, double dt_s) {
+  jobs.begin_frame();
+  update_jobs(doc, ui, jobs);
   // Playback.
   if (const LoadedTake* take = doc.take()) {
     const double duration = take->duration_s();

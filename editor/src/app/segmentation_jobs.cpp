@@ -35,7 +35,21 @@ bool SegmentationJobs::poll(Result& out) {
   if (done_.empty()) return false;
   out = std::move(done_.front());
   done_.erase(done_.begin());
+  taken_frame_ = frames_;
   return true;
+}
+
+void SegmentationJobs::begin_frame() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++frames_;
+  }
+  wake_.notify_all();
+}
+
+std::uint64_t SegmentationJobs::warm_ups_started() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return warm_ups_;
 }
 
 bool SegmentationJobs::busy() const {
@@ -105,8 +119,19 @@ void SegmentationJobs::run() {
       warming_ = idle;
     }
     if (on_end) on_end();
-    // Nothing queued: the next slider step's work, until a request cancels it.
+    // Nothing queued: the next slider step's work, until a request cancels it. It waits until
+    // the result was taken and the host began two more frames: taken before the frame's
+    // begin_frame(), that frame draws it; taken after, the next one does.
     if (idle) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [this] { return quit_ || has_request_ || (done_.empty() && frames_ >= taken_frame_ + 2); });
+        if (quit_ || has_request_) {
+          warming_ = false;
+          continue;
+        }
+        ++warm_ups_;
+      }
       try {
         warm_proposals(*req.take, req.model.get(), req.method, req.params, &cancel_);
       } catch (const std::exception&) {
