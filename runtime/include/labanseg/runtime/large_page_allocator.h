@@ -5,10 +5,11 @@
 // 4 KiB page costs a page fault on first touch, and on virtual machines a fault costs about
 // 10 us: a 33 s take's feature bank (13 MB, 3,300 faults) then spends more time faulting than
 // computing. On Linux, a block of at least kLargeBlockBytes is aligned to 2 MiB, rounded up to
-// a multiple of it and marked MADV_HUGEPAGE, so the kernel backs it with transparent huge pages
-// where it can (a few faults); elsewhere, and for smaller blocks, it is plain operator new.
-// Freed blocks are kept (up to 256 MiB in all) and handed out again for the same rounded size,
-// so a repeated analysis (the editor re-segmenting a take) touches no fresh page.
+// a power-of-two multiple of it and marked MADV_HUGEPAGE, so the kernel backs it with
+// transparent huge pages where it can (a few faults); elsewhere, and for smaller blocks, it is
+// plain operator new. Freed blocks are kept (up to 256 MiB in all, the longest unused going
+// first) and handed out again for the same rounded size, so a repeated analysis (the editor
+// re-segmenting a take) touches no fresh page.
 // Contents and results do not change; only memory placement does.
 #pragma once
 
