@@ -68,6 +68,8 @@ labanseg_status to_c_status(Status status) noexcept {
       return LABANSEG_ERROR_BUFFER_TOO_SMALL;
     case Status::kNotReady:
       return LABANSEG_ERROR_INVALID_ARGUMENT;
+    case Status::kCancelled:  // nothing the C API runs is cancellable
+      return LABANSEG_ERROR_INTERNAL;
   }
   return LABANSEG_ERROR_INTERNAL;
 }

@@ -26,6 +26,10 @@ Status run_workers(std::size_t count, const Work& work) {
   return Status::kOk;
 }
 
+bool cancelled(const std::atomic<bool>* cancel) {
+  return cancel != nullptr && cancel->load(std::memory_order_relaxed);
+}
+
 // One 64-bit key per frame range (first, last): the chunk's dedupe map and the range cache.
 std::uint64_t range_key(int first, int last) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(first)) << 32) | static_cast<std::uint32_t>(last);
@@ -365,6 +369,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
   if (over_candidates) {
     const Status st = candidate_statistics(plan, bank, candidates, options.threads, options.cache, ez);
     if (st != Status::kOk) return st;
+    if (cancelled(options.cancel)) return Status::kCancelled;
   } else {
     EffortStandardizer z;
     const Status st = z.set(model.training_mean(), model.training_std());
@@ -400,6 +405,7 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
     std::vector<float> net_scratch(detail::net_scratch_size(model));
     std::vector<float> all;  // chunk x shifts x 12
     for (std::size_t q = next_chunk++; q < chunks; q = next_chunk++) {
+      if (cancelled(options.cancel)) return Status::kCancelled;
       const std::size_t c0 = q * chunk, c1 = std::min(n, c0 + chunk);
       const int m = static_cast<int>(c1 - c0);
       collect_chunk_ranges(Span<const CandidateSpan>(candidates.data() + c0, c1 - c0), s, table);
@@ -440,9 +446,10 @@ Status evaluate_shift_ensemble(const EffortModel& model, const FeatureBank& bank
     return Status::kOk;
   };
   const Status worker_status = run_workers(threads, work);
-  if (worker_status != Status::kOk) return worker_status;
+  // Rows of finished blocks are whole, also when the call was cancelled between blocks.
+  if (worker_status != Status::kOk && worker_status != Status::kCancelled) return worker_status;
   for (RangeFeatureCache::Staging& stage : staged) options.cache->adopt(std::move(stage));  // read-only while they ran
-  return Status::kOk;
+  return worker_status;
 }
 
 Status fill_range_cache(const EffortModel& model, const FeatureBank& bank, Span<const CandidateSpan> candidates,
@@ -484,7 +491,7 @@ Status fill_range_cache(const EffortModel& model, const FeatureBank& bank, Span<
   std::atomic<std::size_t> next{0};
   const Status st = run_workers(std::max<std::size_t>(1, std::min(parts, blocks)), [&](std::size_t t) {
     for (std::size_t q = next++; q < blocks; q = next++) {
-      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return Status::kOk;
+      if (cancelled(cancel)) return Status::kOk;
       const std::size_t r1 = std::min(missing.size(), (q + 1) * kFillBlock);
       for (std::size_t r = q * kFillBlock; r < r1; ++r) {
         float* row = staged[t].add(missing[r].first, missing[r].last);

@@ -11,6 +11,7 @@ const char* status_message(Status status) {
     case Status::kVersionMismatch: return "version mismatch";
     case Status::kBufferTooSmall: return "buffer too small";
     case Status::kNotReady: return "not enough frames yet";
+    case Status::kCancelled: return "cancelled";
   }
   return "unknown status";
 }

@@ -16,6 +16,7 @@
 #include "labanseg/authoring/editor_document.h"
 #include "labanseg/authoring/effort_model_builder.h"
 #include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/lma_segmenter.h"
 #include "labanseg/authoring/synthetic_effort_model.h"
 #include "labanseg/authoring/truth_csv.h"
 #include "test_data.h"
@@ -162,18 +163,26 @@ TEST_CASE("editor document: LMA proposals per arm and merged = the method's own,
   for (const Segment& s : set.rows[0].segments) CHECK(std::isfinite(set.heatmaps[0].band.at(s.start_frame30, s.end_frame30)));
 }
 
-TEST_CASE("editor document: warm_proposals fills lma's range caches; a slider step later gives the method's own") {
-  // The idle-time work after a job (segmentation_jobs.cpp): the range features one step of the
-  // speed-threshold slider up. The proposals there must be exactly a fresh method's.
+TEST_CASE("editor document: warm_proposals analyses the thresholds around the slider and fills lma's range caches; a slider step later gives the method's own") {
+  // The idle-time work after a job (segmentation_jobs.cpp): the limb analyses where the
+  // speed-threshold slider moves a limb's boundaries within one step, then the range features
+  // one step up. The proposals there must be exactly a fresh method's.
   const std::shared_ptr<const LoadedTake> take = shortened_sample(600);
   const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
   compute_proposals(*take, &model, "lma", {});
-  const std::size_t warmed = warm_proposals(*take, &model, "lma", {});
-  MESSAGE("ranges warmed one slider step up: " << warmed);
-  CHECK(warmed > 0);
-  CHECK(warm_proposals(*take, &model, "lma", {}) == 0);  // all there now
-  CHECK(warm_proposals(*take, &model, "velocity", {}) == 0);
-  CHECK(warm_proposals(*take, &model, "lma", {{"dense", 1.0}}) == 0);
+  std::atomic<bool> cancel{true};
+  const WarmedWork none = warm_proposals(*take, &model, "lma", {}, &cancel);
+  CHECK(none.analyses == 0);
+  CHECK(none.ranges == 0);
+  const WarmedWork warmed = warm_proposals(*take, &model, "lma", {});
+  MESSAGE("analyses around the threshold: " << warmed.analyses << ", ranges one slider step up: " << warmed.ranges);
+  CHECK(warmed.analyses > 0);
+  CHECK(warmed.analyses <= 4 * kSpeculatedPerLimb);  // four limbs at most
+  const WarmedWork again = warm_proposals(*take, &model, "lma", {});  // all there now
+  CHECK(again.analyses == 0);
+  CHECK(again.ranges == 0);
+  CHECK(warm_proposals(*take, &model, "velocity", {}).analyses == 0);
+  CHECK(warm_proposals(*take, &model, "lma", {{"dense", 1.0}}).ranges == 0);
 
   const MethodParams moved = {{"pruned_speed_threshold", 1.75}};
   const ProposalSet set = compute_proposals(*take, &model, "lma", moved);

@@ -8,10 +8,12 @@
 #include <atomic>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "labanseg/authoring/effort_model_builder.h"
 #include "labanseg/authoring/limb_signals.h"
+#include "labanseg/authoring/lma_segmenter.h"
 #include "labanseg/authoring/take_loader.h"
 #include "labanseg/authoring/take_roles.h"
 #include "labanseg/runtime/feature_bank.h"
@@ -328,4 +330,49 @@ TEST_CASE("fill_range_cache warms a cache: the ensemble then computes no range, 
   CHECK(fill_range_cache(model, bank, span(outside), 1, untouched) == Status::kInvalidArgument);
   const std::vector<CandidateSpan> too_short = {{100, 105}};
   CHECK(fill_range_cache(model, bank, span(too_short), 1, untouched) == Status::kInvalidArgument);
+}
+
+TEST_CASE("the ensemble and the limb analysis stop when cancelled, and keep nothing half done") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  std::vector<LimbFrame> frames = arm_86_01();
+  frames.resize(700);
+  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  FeatureBank bank;
+  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) == Status::kOk);
+  std::vector<CandidateSpan> set_a, set_b;
+  two_candidate_sets(set_a, set_b);
+  const std::atomic<bool> cancel{true};
+  RangeFeatureCache cache;
+  EnsembleOptions options;
+  options.threads = 2;
+  options.cache = &cache;
+  options.cancel = &cancel;
+  EnsembleResult r;
+  CHECK(evaluate_shift_ensemble(model, bank, Span<const CandidateSpan>(set_a.data(), set_a.size()), options, r) ==
+        Status::kCancelled);
+  CHECK(cache.ranges() == 0);
+  CHECK(std::string(status_message(Status::kCancelled)) == "cancelled");
+
+  // The analysis throws LmaCancelled; one without the flag then is the plain one.
+  LmaOptions lma;
+  lma.threads = 2;
+  lma.effort_window_frames = 20;
+  lma.feature_cache = &cache;
+  lma.cancel = &cancel;
+  CHECK_THROWS_AS(analyse_limb_lma(model, frames, Limb::kRightArm, lma), LmaCancelled);
+  lma.cancel = nullptr;
+  const LmaLimbAnalysis cached = analyse_limb_lma(model, frames, Limb::kRightArm, lma);
+  lma.feature_cache = nullptr;
+  const LmaLimbAnalysis plain = analyse_limb_lma(model, frames, Limb::kRightArm, lma);
+  CHECK(cached.segments.size() == plain.segments.size());
+  CHECK(cached.ensemble.deviation == plain.ensemble.deviation);
+  auto same_or_both_nan = [](const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+    }
+    return true;
+  };
+  CHECK(!cached.boundary_after.empty());
+  CHECK(same_or_both_nan(cached.boundary_after, plain.boundary_after));  // NaN where a window is too short
 }

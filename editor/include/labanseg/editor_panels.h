@@ -167,12 +167,14 @@ class SegmentationJobs {
   // Called on the worker thread after each job ends (a result to poll, or a cancelled job):
   // the editor wakes its event loop with it. Set it before the first request.
   void set_on_job_end(std::function<void()> fn);
-  // The host calls it once a frame (update_editor does). After a result, the worker warms
-  // lma's range caches for the next slider step (warm_proposals) in idle time; it starts two
-  // frames after the one that took the result, so that the frame drawing it has the cores.
+  // The host calls it once a frame (update_editor does). After a result, the worker prepares
+  // lma's next slider steps (warm_proposals: the analyses around the threshold, the range
+  // features one step up) in idle time; it starts two frames after the one that took the
+  // result, so that the frame drawing it has the cores.
   void begin_frame();
-  // How many of those warm-ups have started (tests).
+  // How many of those warm-ups have started (tests), and whether one is due or running.
   std::uint64_t warm_ups_started() const;
+  bool warming() const;
 
  private:
   struct Request {

@@ -380,6 +380,8 @@ void EditorApp::frame(const InputHook& hook) {
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_E, false) && doc_.has_take()) {
     browser_.open(FileBrowser::Mode::kSave, "Export glTF", "export", {".glb"}, "", "clips.glb");
   }
+  // A slider moved in this frame: its job starts now and runs while the frame renders.
+  update_jobs(doc_, ui_, *jobs_);
   ImGui::Render();
 
   int w = 0, h = 0;
@@ -429,6 +431,18 @@ bool EditorApp::wait_for_jobs(double timeout_s) {
   const bool idle = jobs_->wait_idle(timeout_s);
   frame();
   return idle;
+}
+
+bool EditorApp::settle(double timeout_s, int* frames) {
+  const double until = now_s() + timeout_s;
+  if (frames != nullptr) *frames = 0;
+  if (!wait_for_jobs(timeout_s)) return false;
+  while (jobs_->busy() || jobs_->warming()) {
+    if (now_s() > until) return false;
+    frame();
+    if (frames != nullptr) ++*frames;
+  }
+  return true;
 }
 
 void EditorApp::request_screenshot(const std::string& path, const std::string& panel_prefix) {

@@ -70,6 +70,10 @@ class EditorApp {
   void request_screenshot(const std::string& path, const std::string& panel_prefix = "");
   // Blocks until the segmentation worker is idle, then runs one frame to apply its result.
   bool wait_for_jobs(double timeout_s = 60.0);
+  // Runs frames until the worker has no job and no idle-time warm-up either (false after
+  // `timeout_s`): the state an animator finds a moment after the last change (benchmarks).
+  // `frames` (optional) receives how many frames it drew meanwhile.
+  bool settle(double timeout_s = 60.0, int* frames = nullptr);
 
   EditorDocument& doc() { return doc_; }
   EditorUiState& ui() { return ui_; }

@@ -54,11 +54,17 @@ int bench(labanseg::EditorApp& app, int frames) {
     return 1;
   }
   app.wait_for_jobs(120.0);
+  const double settle_start = seconds_now();
+  int settle_frames = 0;
+  const bool settled = app.settle(120.0, &settle_frames);
+  const double settle_s = seconds_now() - settle_start;
   EditorUiState& ui = app.ui();
   EditorDocument& doc = app.doc();
   if (const ProposalSet* set = doc.proposals(doc.current_method())) {
-    std::printf("first proposals of the take (%s): segmentation %.0f ms\n", doc.current_method().c_str(),
-                set->compute_ms);
+    std::printf(
+        "first proposals of the take (%s): segmentation %.0f ms; idle-time work after it %.1f s%s, %.0f fps meanwhile\n",
+        doc.current_method().c_str(), set->compute_ms, settle_s, settled ? "" : " (not finished)",
+        settle_s > 0.0 ? settle_frames / settle_s : 0.0);
     if (const ProposalRow* row = set->row(kRowRightArm); row != nullptr && !row->segments.empty()) {
       ui.selection.kind = SelectionKind::kProposal;
       ui.selection.method = doc.current_method();
@@ -83,9 +89,13 @@ int bench(labanseg::EditorApp& app, int frames) {
               cpu_ms, 1000.0 / cpu_ms, 1000.0 * cores / cpu_ms, cores);
 
   // Parameter change -> proposals on screen, per tuned parameter of the current method: three
-  // changes to values not seen before (no cached analysis can answer), median wall time.
-  // Methods that keep their costly analysis across decoder-only parameters (`lma`) show it
-  // here, and so does `lma`'s cache of range features (filled by the first change).
+  // changes to values not seen before, a quarter slider step apart, median wall time. The
+  // change is made inside a frame, before its panels are drawn, as a slider's is: the time runs
+  // from there to the end of the frame that shows the new proposals. The changes come back to
+  // back: only the idle-time work after the take's first proposals (for `lma`: the analyses
+  // where the speed threshold moves a limb's boundaries within a step, the range features one
+  // step up) helps them, none after a change. Methods that keep their costly analysis across
+  // decoder-only parameters (`lma`) show it here.
   const std::string method = doc.current_method();
   const auto m = make_method(method);
   const MethodParams initial = resolve_params(*m, doc.method_params(method));
@@ -100,8 +110,11 @@ int bench(labanseg::EditorApp& app, int frames) {
       double v = base + k * spec.step * 0.25;
       if (v > spec.max_value) v = base - k * spec.step * 0.25;
       v = std::clamp(v, spec.min_value, spec.max_value);
-      const double start = seconds_now();
-      doc.set_method_param(method, spec.name, v);
+      double start = 0.0;
+      app.frame([&](ImGuiIO&) {
+        start = seconds_now();
+        doc.set_method_param(method, spec.name, v);
+      });
       const std::uint64_t gen = doc.params_generation();
       for (int guard = 0; guard < 100000; ++guard) {
         app.frame();

@@ -2,9 +2,32 @@
 // request wins and cancels the one running.
 #include <chrono>
 
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include "labanseg/editor_panels.h"
 
 namespace labanseg {
+namespace {
+
+// Runs `work` on a thread of its own at a lower priority (nice + 10 on Linux; the threads it
+// starts inherit it) and waits for it: idle-time work takes what drawing frames leave.
+void run_below_frames(const std::function<void()>& work) {
+#if defined(__linux__)
+  std::thread low([&work] {
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);  // advice: failure is harmless
+    work();
+  });
+  low.join();
+#else
+  work();
+#endif
+}
+
+}  // namespace
 
 SegmentationJobs::SegmentationJobs() : worker_([this] { run(); }) {}
 
@@ -50,6 +73,11 @@ void SegmentationJobs::begin_frame() {
 std::uint64_t SegmentationJobs::warm_ups_started() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return warm_ups_;
+}
+
+bool SegmentationJobs::warming() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return warming_;
 }
 
 bool SegmentationJobs::busy() const {
@@ -132,11 +160,13 @@ void SegmentationJobs::run() {
         }
         ++warm_ups_;
       }
-      try {
-        warm_proposals(*req.take, req.model.get(), req.method, req.params, &cancel_);
-      } catch (const std::exception&) {
-        // The job itself succeeded on the same input; a warm-up that fails only leaves work for later.
-      }
+      run_below_frames([&] {
+        try {
+          warm_proposals(*req.take, req.model.get(), req.method, req.params, &cancel_);
+        } catch (const std::exception&) {
+          // The job itself succeeded on the same input; a warm-up that fails only leaves work for later.
+        }
+      });
       std::lock_guard<std::mutex> lock(mutex_);
       warming_ = false;
     }

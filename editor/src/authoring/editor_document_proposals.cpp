@@ -178,18 +178,23 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
   return out;
 }
 
-std::size_t warm_proposals(const LoadedTake& take, const EffortModel* model, const std::string& method,
-                           const MethodParams& params, const std::atomic<bool>* cancel) {
-  if (method != "lma" || model == nullptr) return 0;
+WarmedWork warm_proposals(const LoadedTake& take, const EffortModel* model, const std::string& method,
+                          const MethodParams& params, const std::atomic<bool>* cancel) {
+  WarmedWork work;
+  if (method != "lma" || model == nullptr) return work;
   const SegmentationMethod* m = shared_method(method);
-  MethodParams next = resolve_params(*m, params);
-  if (next.at("dense") >= 0.5) return 0;
-  for (const ParamSpec& spec : m->params()) {
-    if (spec.name == "pruned_speed_threshold") {
-      next[spec.name] = std::min(spec.max_value, next[spec.name] + spec.step);
-    }
-  }
-  return warm_lma_range_features(editor_input(take, model), next, cancel);
+  const MethodParams current = resolve_params(*m, params);
+  if (current.at("dense") >= 0.5) return work;
+  const std::vector<ParamSpec> specs = m->params();
+  const auto threshold = std::find_if(specs.begin(), specs.end(),
+                                      [](const ParamSpec& spec) { return spec.name == "pruned_speed_threshold"; });
+  if (threshold == specs.end()) return work;
+  const SegmentationInput input = editor_input(take, model);
+  work.analyses = speculate_lma_analyses(input, current, threshold->step, cancel);
+  MethodParams next = current;
+  next[threshold->name] = std::min(threshold->max_value, current.at(threshold->name) + threshold->step);
+  work.ranges = warm_lma_range_features(input, next, cancel);
+  return work;
 }
 
 }  // namespace labanseg

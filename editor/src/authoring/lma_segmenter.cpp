@@ -68,9 +68,11 @@ void boundary_effort(const EffortModel& model, const FeatureBank& bank, int n, c
   eo.standardization = options.standardization;
   eo.threads = options.threads;
   eo.cache = options.feature_cache;
+  eo.cancel = options.cancel;
   EnsembleResult r;
   const Status s = evaluate_shift_ensemble(model, bank, Span<const CandidateSpan>(windows.data(), windows.size()),
                                            eo, r);
+  if (s == Status::kCancelled) throw LmaCancelled();
   if (s != Status::kOk) throw InputError(std::string("shift ensemble (boundary windows): ") + status_message(s));
   for (std::size_t q = 0; q < windows.size(); ++q) {
     std::vector<float>& dst = slot[q].second ? a.boundary_after : a.boundary_before;
@@ -165,8 +167,10 @@ LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<Lim
   ensemble.standardization = options.standardization;
   ensemble.threads = options.threads;
   ensemble.cache = options.feature_cache;
+  ensemble.cancel = options.cancel;
   const Status s = evaluate_shift_ensemble(
       model, bank, Span<const CandidateSpan>(a.candidates.data(), a.candidates.size()), ensemble, a.ensemble);
+  if (s == Status::kCancelled) throw LmaCancelled();
   if (s != Status::kOk) throw InputError(std::string("shift ensemble: ") + status_message(s));
   if (options.search == SearchMode::kPruned && options.effort_window_frames > 0) {
     boundary_effort(model, bank, n, options, a);

@@ -1,11 +1,13 @@
 // The LMA methods: PerLimbMethods whose per-limb work is analyse_limb_lma().
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <mutex>
 
 #include "labanseg/authoring/input_error.h"
 #include "labanseg/authoring/interval_decoder.h"
+#include "labanseg/authoring/limb_signals.h"
 #include "labanseg/authoring/lma_segmenter.h"
 #include "labanseg/authoring/pair_score.h"
 #include "labanseg/authoring/segment_merge.h"
@@ -208,6 +210,60 @@ class ScoredLmaMethod : public SegmentationMethod {
     return computed;
   }
 
+  // speculate_lma_analyses() (lma_segmenter.h).
+  std::size_t speculate(const SegmentationInput& input, const MethodParams& params, double reach,
+                        const std::atomic<bool>* cancel) const {
+    if (input.effort_model == nullptr || !input.repeated || param(params, "dense") >= 0.5) return 0;
+    const BodyTracks& tracks = require_tracks(input, name());
+    const LmaOptions options = limb_analysis_options(input, params, tracks);
+    const double at = options.pruned_speed_threshold;
+    // A limb's boundaries are its speed minima below the threshold (pruned_boundaries), so
+    // they change only where the threshold passes a minimum's speed v: going up, at any
+    // threshold just above v (v joins); going down, at v itself (v and those above it leave).
+    // The slider may go either way: the nearest changes up and down of every limb come first
+    // (a limb's minima are often denser on one side), kSpeculatedPerLimb / 2 each way.
+    struct Guess {
+      std::size_t rank;  // 0 = the limb's nearest change in its direction
+      std::size_t limb;
+      double threshold;
+    };
+    std::vector<Guess> guesses;
+    const std::vector<Limb> limbs = selected_limbs(tracks, param(params, "limbs"), param(params, "arm"));
+    std::vector<std::vector<LimbFrame>> frames;
+    for (std::size_t i = 0; i < limbs.size(); ++i) {
+      frames.push_back(limb_frames(tracks, limbs[i]));
+      const std::vector<double> speed = distal_speed(frames.back(), 30.0, options.speed_sigma_s);
+      std::vector<double> up, down;
+      for (int m : local_minima(speed)) {
+        const double v = speed[static_cast<std::size_t>(m)];
+        if (v >= at && v <= at + reach) up.push_back(std::nextafter(v, 1e300));
+        if (v < at && v >= at - reach) down.push_back(v);
+      }
+      std::sort(up.begin(), up.end());
+      std::sort(down.begin(), down.end(), std::greater<double>());
+      for (std::size_t r = 0; r < kSpeculatedPerLimb / 2; ++r) {
+        if (r < up.size()) guesses.push_back({r, i, up[r]});
+        if (r < down.size()) guesses.push_back({r, i, down[r]});
+      }
+    }
+    std::stable_sort(guesses.begin(), guesses.end(), [](const Guess& a, const Guess& b) { return a.rank < b.rank; });
+    std::size_t computed = 0;
+    for (const Guess& g : guesses) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
+      LmaOptions o = options;
+      o.pruned_speed_threshold = g.threshold;
+      o.cancel = cancel;
+      bool fresh = false;
+      try {
+        limb_entry(input, params, o, frames[g.limb], limbs[g.limb], &fresh);
+      } catch (const LmaCancelled&) {
+        break;
+      }
+      computed += fresh ? 1 : 0;
+    }
+    return computed;
+  }
+
  private:
   struct LimbScore {
     Limb limb = Limb::kRightArm;
@@ -257,7 +313,9 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::shared_ptr<const PairTerms> terms;
     std::shared_ptr<const std::vector<double>> peak_speed;
   };
-  static constexpr std::size_t kCacheEntries = 16;
+  // Enough for one take's limbs and the idle-time analyses around the threshold on show
+  // (speculate(): kSpeculatedPerLimb a limb); ~1 MB each on a 38 s take (the band).
+  static constexpr std::size_t kCacheEntries = 80;
 
   // Raw range features of the last few limb tracks (RangeFeatureCache), when the input says
   // the take is segmented repeatedly (the editor): a new pruned speed threshold or Effort
@@ -342,6 +400,53 @@ class ScoredLmaMethod : public SegmentationMethod {
     return key;
   }
 
+  // The limb's analysis for `options` with its pair terms and peak speeds: the cached one when
+  // an earlier call made it (it becomes the most recently used), else computed (through the
+  // track's feature cache when the take is segmented repeatedly) and kept. `computed` (optional)
+  // says which. Throws what analyse_limb_lma() throws; a cancelled analysis is not kept.
+  CacheEntry limb_entry(const SegmentationInput& input, const MethodParams& params, const LmaOptions& options,
+                        const std::vector<LimbFrame>& frames, Limb limb, bool* computed = nullptr) const {
+    const CacheKey key = limb_key(input, params, options, frames, limb);
+    if (computed != nullptr) *computed = false;
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      const auto it = std::find_if(cache_.begin(), cache_.end(), [&](const CacheEntry& e) { return e.key == key; });
+      if (it != cache_.end()) {
+        std::rotate(it, it + 1, cache_.end());
+        return cache_.back();
+      }
+    }
+    // When the take is segmented repeatedly: the track's feature cache, unless another
+    // analysis of the same track holds it now.
+    const std::shared_ptr<FeatureCacheSlot> slot =
+        input.repeated ? feature_cache_for(track_key(input, frames, limb)) : nullptr;
+    std::unique_lock<std::mutex> hold;
+    if (slot) hold = std::unique_lock<std::mutex>(slot->mutex, std::try_to_lock);
+    const LmaOptions limb_options = hold.owns_lock() ? slot->bind(options, frames, *input.effort_model) : options;
+    auto analysis = std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, limb_options));
+    if (hold.owns_lock()) hold.unlock();
+    const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
+    PairTermInput in;
+    in.speed = &speed;
+    in.frames = &frames;
+    in.candidates = &analysis->candidates;
+    in.ensemble = &analysis->ensemble;
+    if (!analysis->boundary_before.empty()) {
+      in.boundary_effort =
+          BoundaryEffort{&analysis->candidate_frames, &analysis->boundary_before, &analysis->boundary_after};
+    }
+    CacheEntry entry;
+    entry.key = key;
+    entry.terms = std::make_shared<const PairTerms>(compute_pair_terms(in));
+    entry.peak_speed = std::make_shared<const std::vector<double>>(peak_speeds(speed, analysis->candidates));
+    entry.analysis = std::move(analysis);
+    if (computed != nullptr) *computed = true;
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    cache_.push_back(entry);
+    if (cache_.size() > kCacheEntries) cache_.erase(cache_.begin());  // the least recently used
+    return entry;
+  }
+
   std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {
     if (input.effort_model == nullptr) throw InputError("method lma needs an Effort model (--model FILE)");
     const BodyTracks& tracks = require_tracks(input, name());
@@ -359,44 +464,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     PairTerms all_terms;
     for (Limb limb : limbs) {
       const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
-      const CacheKey key = limb_key(input, params, options, frames, limb);
-      CacheEntry entry;
-      {
-        std::lock_guard<std::mutex> lock(cache_mutex_);
-        for (const CacheEntry& e : cache_) {
-          if (e.key == key) entry = e;
-        }
-      }
-      if (!entry.analysis) {
-        // When the take is segmented repeatedly: the track's feature cache, unless another
-        // analysis of the same track holds it now.
-        const std::shared_ptr<FeatureCacheSlot> slot =
-            input.repeated ? feature_cache_for(track_key(input, frames, limb)) : nullptr;
-        std::unique_lock<std::mutex> hold;
-        if (slot) hold = std::unique_lock<std::mutex>(slot->mutex, std::try_to_lock);
-        const LmaOptions limb_options =
-            hold.owns_lock() ? slot->bind(options, frames, *input.effort_model) : options;
-        auto analysis =
-            std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, limb_options));
-        if (hold.owns_lock()) hold.unlock();
-        const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
-        PairTermInput in;
-        in.speed = &speed;
-        in.frames = &frames;
-        in.candidates = &analysis->candidates;
-        in.ensemble = &analysis->ensemble;
-        if (!analysis->boundary_before.empty()) {
-          in.boundary_effort = BoundaryEffort{&analysis->candidate_frames, &analysis->boundary_before,
-                                              &analysis->boundary_after};
-        }
-        entry.key = key;
-        entry.terms = std::make_shared<const PairTerms>(compute_pair_terms(in));
-        entry.peak_speed = std::make_shared<const std::vector<double>>(peak_speeds(speed, analysis->candidates));
-        entry.analysis = std::move(analysis);
-        std::lock_guard<std::mutex> lock(cache_mutex_);
-        cache_.push_back(entry);
-        if (cache_.size() > kCacheEntries) cache_.erase(cache_.begin());
-      }
+      const CacheEntry entry = limb_entry(input, params, options, frames, limb);
       LimbScore l;
       l.limb = limb;
       l.analysis = *entry.analysis;
@@ -554,6 +622,11 @@ std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input,
 std::size_t warm_lma_range_features(const SegmentationInput& input, const MethodParams& params,
                                     const std::atomic<bool>* cancel) {
   return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->warm(input, params, cancel);
+}
+
+std::size_t speculate_lma_analyses(const SegmentationInput& input, const MethodParams& params, double reach,
+                                   const std::atomic<bool>* cancel) {
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->speculate(input, params, reach, cancel);
 }
 
 }  // namespace labanseg

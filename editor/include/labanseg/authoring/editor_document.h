@@ -122,13 +122,19 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
                               const ProgressFn& progress = {},
                               const std::atomic<bool>* cancel = nullptr);
 
-// Idle-time work after compute_proposals() with the same arguments: for `lma` in the pruned
-// search, the range features of the candidates one step of the speed-threshold slider up
-// (a superset of every threshold below it) go into the method's range caches, so that moving
-// the slider within that step only runs the nets. Returns the ranges computed (0 for other
-// methods); stops early when `cancel` becomes true. Throws InputError as compute_proposals().
-std::size_t warm_proposals(const LoadedTake& take, const EffortModel* model, const std::string& method,
-                           const MethodParams& params, const std::atomic<bool>* cancel = nullptr);
+// Idle-time work after compute_proposals() with the same arguments, for `lma` in the pruned
+// search: first the limb analyses at the speed thresholds within one slider step down or up
+// where a limb's boundaries change, nearest first (speculate_lma_analyses: moving the slider
+// there only decodes), then the range features of the candidates one step up (a superset of
+// every threshold below it: moving the slider within that step only runs the nets). Nothing
+// for other methods. Stops early when `cancel` becomes true. Throws InputError as
+// compute_proposals().
+struct WarmedWork {
+  std::size_t analyses = 0;  // limb analyses computed and kept
+  std::size_t ranges = 0;    // range features computed and kept
+};
+WarmedWork warm_proposals(const LoadedTake& take, const EffortModel* model, const std::string& method,
+                          const MethodParams& params, const std::atomic<bool>* cancel = nullptr);
 
 // [SECTION] Edits --------------------------------------------------------------------------
 

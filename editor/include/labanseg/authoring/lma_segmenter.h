@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <vector>
 
 #include "labanseg/authoring/segmentation.h"
@@ -46,6 +47,14 @@ struct LmaOptions {
   // The limb track's feature bank, prepared (pad_frames >= the model's max_shift) for exactly
   // these frames and kept by a caller that analyses the track repeatedly. nullptr: prepared here.
   const FeatureBank* feature_bank = nullptr;
+  // When given and it becomes true, the analysis stops within a block of candidates and
+  // throws LmaCancelled (idle-time analyses that the next request must not wait for).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Thrown by analyse_limb_lma() when LmaOptions::cancel became true: the analysis is incomplete.
+struct LmaCancelled : std::exception {
+  const char* what() const noexcept override { return "analysis cancelled"; }
 };
 
 struct LmaLimbAnalysis {
@@ -66,7 +75,7 @@ struct LmaLimbAnalysis {
 
 // Analyses one limb track (30 Hz, body frame, as limb_frames() gives). Throws InputError when
 // the track is shorter than the shortest segment, the model does not fit the feature bank, or
-// the ensemble refuses its input.
+// the ensemble refuses its input; LmaCancelled when options.cancel became true.
 LmaLimbAnalysis analyse_limb_lma(const EffortModel& model, const std::vector<LimbFrame>& frames,
                                  Limb limb, const LmaOptions& options);
 
@@ -105,6 +114,16 @@ std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input,
 // reads the rows. Returns the ranges computed; stops early when `cancel` becomes true.
 std::size_t warm_lma_range_features(const SegmentationInput& input, const MethodParams& params,
                                     const std::atomic<bool>* cancel = nullptr);
+
+// For `lma` in the pruned search on a take segmented repeatedly (input.repeated): the limb
+// analyses for the speed thresholds within `reach` (body units/s) of params' at which a
+// limb's boundaries change go into the method's cache, so that segmenting at any threshold
+// there only decodes; at most kSpeculatedPerLimb a limb, half up and half down, the nearest
+// changes of every limb first. An editor runs it in idle time after a job (~20 ms an analysis
+// on CMU 86_01 here). Returns the analyses computed; stops when `cancel` becomes true.
+constexpr std::size_t kSpeculatedPerLimb = 16;
+std::size_t speculate_lma_analyses(const SegmentationInput& input, const MethodParams& params, double reach,
+                                   const std::atomic<bool>* cancel = nullptr);
 
 // Confidence of a segment with deviation `d` among all evaluated candidates: the share of
 // candidates whose deviation is higher (1 = the most agreed-on candidate of the take).

@@ -136,6 +136,9 @@ struct EnsembleOptions {
   // When given, ranges it holds are not recomputed and the ranges this call computes are added
   // to it (see RangeFeatureCache). nullptr: every range is computed.
   RangeFeatureCache* cache = nullptr;
+  // When given and it becomes true, the call stops before its next block of candidates and
+  // returns kCancelled; `out` is then incomplete (the rows it computed stay in `cache`).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Evaluates every candidate of one limb track. `bank` must be prepared with

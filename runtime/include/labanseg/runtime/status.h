@@ -11,6 +11,7 @@ enum class Status : int {
   kVersionMismatch,   // a model blob written by another format version
   kBufferTooSmall,    // an output span cannot hold what must be returned
   kNotReady,          // not enough frames yet
+  kCancelled,         // stopped early because the caller's cancel flag became true
 };
 
 // A short English description of a status, e.g. "invalid argument". Never null.
