@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <cmath>
 #include <random>
 #include <string>
@@ -28,6 +29,22 @@ std::vector<LimbFrame> arm_86_01() {
   const Take take = load_take(test::data_path("cmu86/86_01.amc"));
   const BodyTracks tracks = make_body_tracks(take, take_roles(take));
   return limb_frames(tracks, Limb::kRightArm);
+}
+
+// The first 700 frames of 86_01's right arm, the shipped Effort model and the track's bank.
+struct ArmTrack {
+  std::vector<LimbFrame> frames;
+  EffortModel model;
+  FeatureBank bank;
+};
+std::unique_ptr<ArmTrack> arm_track_700() {
+  auto t = std::make_unique<ArmTrack>();
+  t->frames = arm_86_01();
+  t->frames.resize(700);
+  t->model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  REQUIRE(t->bank.prepare(Span<const LimbFrame>(t->frames.data(), t->frames.size()), t->model.max_shift()) ==
+          Status::kOk);
+  return t;
 }
 
 // Candidate segments 20-100 frames long between any two of `boundaries`.
@@ -202,12 +219,11 @@ TEST_CASE("the blocked shift ensemble equals Eq. 1-2 classifier by classifier on
 
 TEST_CASE("a range-feature cache changes no result, across candidate sets, evictions and tracks") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  std::vector<LimbFrame> frames = arm_86_01();
-  frames.resize(700);
-  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
+  const std::unique_ptr<ArmTrack> arm = arm_track_700();
+  const std::vector<LimbFrame>& frames = arm->frames;
+  const EffortModel& model = arm->model;
   const int s = model.max_shift();
-  FeatureBank bank;
-  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), s) == Status::kOk);
+  const FeatureBank& bank = arm->bank;
   std::vector<CandidateSpan> set_a, set_b;
   two_candidate_sets(set_a, set_b);
   REQUIRE(set_a.size() > 40);
@@ -265,11 +281,9 @@ TEST_CASE("a range-feature cache changes no result, across candidate sets, evict
 
 TEST_CASE("fill_range_cache warms a cache: the ensemble then computes no range, and every number stays") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  std::vector<LimbFrame> frames = arm_86_01();
-  frames.resize(700);
-  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
-  FeatureBank bank;
-  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) == Status::kOk);
+  const std::unique_ptr<ArmTrack> arm = arm_track_700();
+  const EffortModel& model = arm->model;
+  const FeatureBank& bank = arm->bank;
   std::vector<CandidateSpan> set_a, set_b;
   two_candidate_sets(set_a, set_b);
   std::vector<CandidateSpan> both = set_a;  // what a slider step up reaches: a superset of both
@@ -334,11 +348,10 @@ TEST_CASE("fill_range_cache warms a cache: the ensemble then computes no range, 
 
 TEST_CASE("the ensemble and the limb analysis stop when cancelled, and keep nothing half done") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  std::vector<LimbFrame> frames = arm_86_01();
-  frames.resize(700);
-  const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
-  FeatureBank bank;
-  REQUIRE(bank.prepare(Span<const LimbFrame>(frames.data(), frames.size()), model.max_shift()) == Status::kOk);
+  const std::unique_ptr<ArmTrack> arm = arm_track_700();
+  const std::vector<LimbFrame>& frames = arm->frames;
+  const EffortModel& model = arm->model;
+  const FeatureBank& bank = arm->bank;
   std::vector<CandidateSpan> set_a, set_b;
   two_candidate_sets(set_a, set_b);
   const std::atomic<bool> cancel{true};
