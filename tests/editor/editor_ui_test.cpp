@@ -209,6 +209,7 @@ TEST_CASE("editor UI: a parameter change re-segments in the background") {
   CHECK(app.doc().proposals("kcs") != nullptr);
   ui.frames(2);
   CHECK(ui.has("row:velocity:both"));  // the other method keeps a merged row
+  CHECK(app.settle(60.0));  // no job and no idle-time work left (kcs has none)
 }
 
 TEST_CASE("editor jobs: each job's end is signalled; the idle warm-up waits for two frames and gives way to the next request") {
