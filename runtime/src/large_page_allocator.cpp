@@ -1,10 +1,10 @@
 #include "labanseg/runtime/large_page_allocator.h"
 
-#include <cstdlib>
 #include <cstdint>
-#include <vector>
+#include <cstdlib>
 #include <mutex>
 #include <new>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -14,10 +14,6 @@ namespace labanseg::detail {
 
 #if defined(__linux__)
 namespace {
-// Blocks come in power-of-two multiples of 2 MiB, so that scratch which grows to a slightly
-// different size in each analysis (the ensemble's per-worker feature rows follow the candidate
-// count) still finds the block the last one freed. The part beyond what is asked for is only
-// address space: untouched pages are never backed.
 // Blocks come in power-of-two multiples of 2 MiB, so that scratch which grows to a slightly
 // different size in each analysis (the ensemble's per-worker feature rows follow the candidate
 // count) finds the block the last analysis freed. What lies beyond the size asked for is only
