@@ -2,9 +2,10 @@ cmake_minimum_required(VERSION 3.20)
 project(labanseg VERSION 0.1.0 LANGUAGES C CXX)
 
 # labanseg — segments motion capture into short meaningful motions with Laban Effort
-# (Bouchard & Badler, MIG 2015). Layout and dependency direction: ../shared/DESIGN.md.
-#   runtime  <- authoring <- CLI / editor app
-#   runtime  <- plugin
+# (Bouchard & Badler, MIG 2015). The folder graph (each folder uses only those below it) is
+# docs/architecture.md; cmake/labanseg_layers.cmake records it for the targets and the check:
+#   runtime <- io <- picture <- effort, segmentation <- evaluation, export <- document
+#   <- CLI, editor app <- plugin <- samples
 # Every dependency is a Debian package found through find_package or pkg-config.
 
 option(LABANSEG_BUILD_EDITOR "Build the authoring library, CLI and editor app" ON)
@@ -23,6 +24,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/labanseg_warnings.cmake)
+include(cmake/labanseg_layers.cmake)
 if(LABANSEG_BUILD_FUZZERS)
   # Instrument every library for coverage so libFuzzer sees inside the parsers; only the fuzz
   # executables link libFuzzer's main (tests/fuzz/CMakeLists.txt).
@@ -61,6 +63,7 @@ include(cmake/labanseg_install.cmake)
 if(LABANSEG_BUILD_SAMPLES AND LABANSEG_BUILD_EDITOR AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/samples/CMakeLists.txt")
   add_subdirectory(samples)
 endif()
+labanseg_write_layers("${PROJECT_BINARY_DIR}/layers.txt")
 if(LABANSEG_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

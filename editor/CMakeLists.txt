@@ -1,15 +1,9 @@
-# labanseg::authoring — loaders, training, baselines, evaluation, glTF export and the editor's
-# document model (no ImGui); the `labanseg` CLI; the `labanseg-editor` app.
+# labanseg::authoring — one library per concern (src/authoring/CMakeLists.txt: io, picture,
+# effort, segmentation, evaluation, export, document; no ImGui); the `labanseg` CLI; the
+# `labanseg-editor` app.
+add_subdirectory(src/authoring)
 
-file(GLOB LABANSEG_AUTHORING_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/authoring/*.cpp")
-add_library(labanseg_authoring STATIC ${LABANSEG_AUTHORING_SOURCES})
-add_library(labanseg::authoring ALIAS labanseg_authoring)
-target_include_directories(labanseg_authoring PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(labanseg_authoring
-  PUBLIC labanseg::runtime Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF PkgConfig::STB)
-labanseg_warnings(labanseg_authoring)
-
+labanseg_layer(cli USES document evaluation DIRS editor/src/cli)
 file(GLOB LABANSEG_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp")
 add_executable(labanseg ${LABANSEG_CLI_SOURCES})
 target_link_libraries(labanseg PRIVATE labanseg::authoring nlohmann_json::nlohmann_json)

@@ -10,8 +10,8 @@ if(NOT TARGET labanseg_authoring)
   message(STATUS "labanseg plugin: not built (needs LABANSEG_BUILD_EDITOR for the offline segmentation)")
   return()
 endif()
-# The static libraries end up inside a shared object.
-set_target_properties(labanseg_authoring PROPERTIES POSITION_INDEPENDENT_CODE ON)
+labanseg_layer(plugin USES app DIRS plugin/src plugin/include
+  INCLUDE_ROOTS plugin/include)
 
 file(GLOB LABANSEG_PLUGIN_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/api_*.cpp")
 add_library(labanseg_plugin SHARED ${LABANSEG_PLUGIN_SOURCES})

@@ -11,21 +11,34 @@ target_compile_definitions(labanseg_test_main PUBLIC
   LABANSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LABANSEG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-file(GLOB RUNTIME_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.cpp")
+file(GLOB_RECURSE RUNTIME_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.cpp")
 add_executable(runtime_tests ${RUNTIME_TESTS})
 target_link_libraries(runtime_tests PRIVATE labanseg::runtime labanseg_test_main)
-# net_kernel_test reads the runtime's private kernel header (runtime/src/net_kernel.h).
+# net_kernel_test reads the runtime's private kernel header (runtime/src/effort/net_kernel.h).
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 labanseg_warnings(runtime_tests)
 add_test(NAME runtime_tests COMMAND runtime_tests)
 
 if(LABANSEG_BUILD_EDITOR)
-  file(GLOB AUTHORING_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/authoring/*.cpp")
-  add_executable(authoring_tests ${AUTHORING_TESTS})
-  target_link_libraries(authoring_tests PRIVATE labanseg::authoring labanseg_test_main
-                        nlohmann_json::nlohmann_json)
-  labanseg_warnings(authoring_tests)
-  add_test(NAME authoring_tests COMMAND authoring_tests)
+  # One suite per authoring concern (tests/authoring/<concern>/), linked with that concern alone
+  # and the lower ones its fixtures need (a trained or synthetic Effort model), so each suite
+  # also shows its concern links without the layers above it. Shared fixtures sit in
+  # tests/authoring/.
+  function(labanseg_concern_tests concern)
+    file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/authoring/${concern}/*.cpp")
+    add_executable(authoring_${concern}_tests ${sources})
+    target_include_directories(authoring_${concern}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/authoring)
+    target_link_libraries(authoring_${concern}_tests PRIVATE ${ARGN} labanseg_test_main)
+    labanseg_warnings(authoring_${concern}_tests)
+    add_test(NAME authoring_${concern}_tests COMMAND authoring_${concern}_tests)
+  endfunction()
+  labanseg_concern_tests(io labanseg::io nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  labanseg_concern_tests(picture labanseg::picture PkgConfig::STB)
+  labanseg_concern_tests(effort labanseg::effort)
+  labanseg_concern_tests(segmentation labanseg::segmentation labanseg::effort)
+  labanseg_concern_tests(evaluation labanseg::evaluation)
+  labanseg_concern_tests(export labanseg::export nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  labanseg_concern_tests(document labanseg::document labanseg::effort nlohmann_json::nlohmann_json)
   # Command-line behaviour (exit codes, one-line errors) is tested by scripts in cli/.
   file(GLOB CLI_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")
   foreach(script ${CLI_TESTS})
@@ -33,6 +46,17 @@ if(LABANSEG_BUILD_EDITOR)
     add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:labanseg> ${LABANSEG_SHARED_DATA})
   endforeach()
 endif()
+
+# The folder graph (docs/architecture.md): every #include of runtime, the authoring concerns, the
+# CLI, the app, the plugin and the samples keeps to it; and the check itself rejects each kind of
+# wrong edge put into a copy of the tree.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py
+         ${PROJECT_BINARY_DIR}/layers.txt ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_rejects_wrong_edges
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh ${PROJECT_SOURCE_DIR}
+         ${PROJECT_BINARY_DIR}/layers.txt)
+set_tests_properties(layering_rejects_wrong_edges PROPERTIES ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")
 
 if(TARGET labanseg-editor)
   add_subdirectory(editor)

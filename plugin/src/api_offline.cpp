@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "api_internal.h"
-#include "labanseg/authoring/body_tracks.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/segmentation.h"
-#include "labanseg/authoring/take.h"
+#include "labanseg/authoring/io/body_tracks.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take.h"
+#include "labanseg/authoring/segmentation/segmentation.h"
 #include "labanseg/runtime/limb.h"
 #include "labanseg/runtime/segment_band.h"
 

@@ -6,7 +6,7 @@
 #include <exception>
 #include <utility>
 
-#include "labanseg/authoring/effort_model_builder.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
 #include "skeleton_renderer.h"  // make_gl_editor_renderer (editor/src/app)
 
 namespace labanseg {

@@ -32,7 +32,7 @@
 #include <thread>
 #include <vector>
 
-#include "labanseg/authoring/editor_document.h"
+#include "labanseg/authoring/document/editor_document.h"
 #include "labanseg/editor_panel.h"
 #include "labanseg/labanseg.h"
 

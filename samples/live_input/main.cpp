@@ -24,11 +24,11 @@
 #include <thread>
 #include <vector>
 
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/synthetic_effort_model.h"
-#include "labanseg/authoring/take_loader.h"
-#include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/effort/synthetic_effort_model.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 using namespace labanseg;

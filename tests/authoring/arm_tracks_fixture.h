@@ -5,7 +5,7 @@
 
 #include <functional>
 
-#include "labanseg/authoring/body_tracks.h"
+#include "labanseg/authoring/io/body_tracks.h"
 
 namespace labanseg::test {
 

@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "labanseg/authoring/effort_dataset.h"
-#include "labanseg/authoring/effort_training.h"
+#include "labanseg/authoring/effort/effort_dataset.h"
+#include "labanseg/authoring/effort/effort_training.h"
 
 namespace labanseg::test {
 

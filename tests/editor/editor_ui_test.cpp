@@ -18,9 +18,9 @@
 #include <imgui.h>
 
 #include "editor_app.h"
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/synthetic_effort_model.h"
-#include "labanseg/authoring/truth_csv.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/effort/synthetic_effort_model.h"
+#include "labanseg/authoring/io/truth_csv.h"
 #include "test_data.h"
 #include "ui_driver.h"
 

@@ -7,8 +7,8 @@
 #include <cstring>
 #include <string_view>
 
-#include "labanseg/authoring/asf_amc_loader.h"
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/asf_amc_loader.h"
+#include "labanseg/authoring/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const char* text = reinterpret_cast<const char*>(data);

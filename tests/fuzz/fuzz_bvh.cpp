@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "labanseg/authoring/bvh_loader.h"
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/bvh_loader.h"
+#include "labanseg/authoring/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "labanseg/authoring/c3d_loader.h"
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/c3d_loader.h"
+#include "labanseg/authoring/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

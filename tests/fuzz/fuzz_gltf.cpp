@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "labanseg/authoring/gltf_loader.h"
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/gltf_loader.h"
+#include "labanseg/authoring/io/input_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "labanseg/authoring/take_loader.h"
+#include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/labanseg.h"
 #include "test_data.h"
 

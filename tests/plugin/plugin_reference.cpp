@@ -24,11 +24,11 @@
 #include <string_view>
 #include <vector>
 
-#include "labanseg/authoring/body_tracks.h"
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/segmentation.h"
-#include "labanseg/authoring/take_loader.h"
-#include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/io/body_tracks.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/segmentation/segmentation.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 using namespace labanseg;

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/take.h"
-#include "labanseg/authoring/take_loader.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take.h"
+#include "labanseg/authoring/io/take_loader.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

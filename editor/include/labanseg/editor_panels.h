@@ -25,7 +25,7 @@
 #include <thread>
 #include <vector>
 
-#include "labanseg/authoring/editor_document.h"
+#include "labanseg/authoring/document/editor_document.h"
 #include "labanseg/runtime/effort_model.h"
 
 namespace labanseg {

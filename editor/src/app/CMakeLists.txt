@@ -7,6 +7,10 @@
 #   labanseg-editor         main.cpp
 # Skipped with a message when a dependency is missing.
 
+# Declared before the dependency checks: the layering check reads these sources either way.
+labanseg_layer(app USES document effort
+  DIRS editor/src/app editor/include/labanseg/editor_panels.h INCLUDE_ROOTS editor/src/app)
+
 find_package(glfw3 3.3 QUIET)
 find_package(glm QUIET)
 find_package(OpenGL QUIET)

@@ -19,9 +19,9 @@
 #include <thread>
 #include <utility>
 
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/gltf_writer.h"
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/export/gltf_writer.h"
+#include "labanseg/authoring/io/input_error.h"
 #include "skeleton_renderer.h"
 
 namespace labanseg {

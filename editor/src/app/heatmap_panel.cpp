@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "labanseg/authoring/png_plot.h"
+#include "labanseg/authoring/picture/png_plot.h"
 #include "panel_common.h"
 
 namespace labanseg {

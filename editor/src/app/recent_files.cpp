@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "labanseg/authoring/atomic_write.h"
-#include "labanseg/authoring/take_loader.h"
+#include "labanseg/authoring/io/atomic_write.h"
+#include "labanseg/authoring/io/take_loader.h"
 
 namespace labanseg {
 

@@ -2,7 +2,7 @@
 #include "bench_stream.h"
 #include "commands.h"
 
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/input_error.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "effort_model_path.h"
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/limb_signals.h"
-#include "labanseg/authoring/lma_segmenter.h"
-#include "labanseg/authoring/synthetic_effort_model.h"
-#include "labanseg/authoring/take_loader.h"
-#include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/effort/synthetic_effort_model.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/segmentation/limb_signals.h"
+#include "labanseg/authoring/segmentation/lma_segmenter.h"
 
 namespace labanseg::cli {
 namespace {

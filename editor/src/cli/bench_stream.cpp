@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "bench_cases.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/take_loader.h"
-#include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 namespace labanseg::cli {

@@ -7,10 +7,10 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "labanseg/authoring/bvh_writer.h"
-#include "labanseg/authoring/clip_chain.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/truth_csv.h"
+#include "labanseg/authoring/evaluation/clip_chain.h"
+#include "labanseg/authoring/io/bvh_writer.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/truth_csv.h"
 
 namespace labanseg::cli {
 namespace {

@@ -10,11 +10,11 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "effort_model_path.h"
-#include "labanseg/authoring/effort_corpus.h"
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/take_loader.h"
-#include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/effort/effort_corpus.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
 #include "labanseg/runtime/feature_bank.h"
 
 namespace labanseg::cli {

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/input_error.h"
 
 namespace labanseg::cli {
 

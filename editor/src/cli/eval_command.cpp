@@ -13,8 +13,8 @@
 #include "commands.h"
 #include "eval_downstream.h"
 #include "eval_inputs.h"
-#include "labanseg/authoring/params_file.h"
-#include "labanseg/authoring/score_chart.h"
+#include "labanseg/authoring/picture/score_chart.h"
+#include "labanseg/authoring/segmentation/params_file.h"
 
 namespace labanseg::cli {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "labanseg/authoring/downstream_classification.h"
-#include "labanseg/authoring/evaluation.h"
+#include "labanseg/authoring/evaluation/downstream_classification.h"
+#include "labanseg/authoring/evaluation/evaluation.h"
 
 namespace labanseg::cli {
 

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "effort_model_path.h"
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/segmentation.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/segmentation/segmentation.h"
 
 namespace labanseg::cli {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli_args.h"
-#include "labanseg/authoring/evaluation.h"
+#include "labanseg/authoring/evaluation/evaluation.h"
 
 namespace labanseg::cli {
 

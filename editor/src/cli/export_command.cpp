@@ -8,11 +8,11 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "labanseg/authoring/atomic_write.h"
-#include "labanseg/authoring/gltf_writer.h"
-#include "labanseg/authoring/segments_file.h"
-#include "labanseg/authoring/state_machine.h"
-#include "labanseg/authoring/take_loader.h"
+#include "labanseg/authoring/export/gltf_writer.h"
+#include "labanseg/authoring/export/state_machine.h"
+#include "labanseg/authoring/io/atomic_write.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/segmentation/segments_file.h"
 
 namespace labanseg::cli {
 

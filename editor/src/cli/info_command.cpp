@@ -5,8 +5,8 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "labanseg/authoring/take_loader.h"
-#include "labanseg/authoring/take_roles.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
 
 namespace labanseg::cli {
 

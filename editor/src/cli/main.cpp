@@ -6,7 +6,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "labanseg/authoring/input_error.h"
+#include "labanseg/authoring/io/input_error.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/synthetic_take.h"
+#include "labanseg/authoring/evaluation/synthetic_take.h"
+#include "labanseg/authoring/io/input_error.h"
 
 namespace labanseg::cli {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "labanseg/authoring/effort_cross_validation.h"
-#include "labanseg/authoring/effort_model_builder.h"
-#include "labanseg/authoring/effort_report.h"
+#include "labanseg/authoring/effort/effort_cross_validation.h"
+#include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/effort/effort_report.h"
 #include "labanseg/runtime/feature_bank.h"
 
 namespace labanseg::cli {

@@ -6,9 +6,9 @@
 
 #include "commands.h"
 #include "eval_inputs.h"
-#include "labanseg/authoring/input_error.h"
-#include "labanseg/authoring/param_tuner.h"
-#include "labanseg/authoring/params_file.h"
+#include "labanseg/authoring/evaluation/param_tuner.h"
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/segmentation/params_file.h"
 
 namespace labanseg::cli {
 

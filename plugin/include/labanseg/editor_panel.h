@@ -31,7 +31,7 @@
 #include <memory>
 #include <string>
 
-#include "labanseg/authoring/editor_document.h"
+#include "labanseg/authoring/document/editor_document.h"
 #include "labanseg/editor_panels.h"
 #include "labanseg/runtime/effort_model.h"
 

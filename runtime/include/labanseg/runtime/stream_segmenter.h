@@ -47,7 +47,7 @@
 // keeping the body scale; shorter gaps (dropped frames) are interpolated by the resampler.
 //
 // Allocation and threads. create() and make_context() allocate; push(), poll() and finish()
-// never do (tests/runtime/stream_segmenter_test.cpp counts). A segmenter is const after create:
+// never do (tests/runtime/stream/stream_segmenter_test.cpp counts). A segmenter is const after create:
 // contexts may be pushed from different threads at once, one thread per context.
 #pragma once
 

@@ -1,0 +1,26 @@
+// Opening a take from any supported file (DESIGN.md data flow, first arrow).
+#pragma once
+
+#include <string>
+
+#include "labanseg/authoring/io/take.h"
+
+namespace labanseg {
+
+struct LoadOptions {
+  // ASF/AMC: the skeleton file for an .amc. Empty: the .asf beside it named after the
+  // subject (86_01.amc -> 86.asf), else the only .asf in that folder.
+  std::string asf_path;
+  // glTF: the animation to read (by name); empty: the first.
+  std::string animation;
+};
+
+// Reads a take, choosing the reader by extension (.bvh, .amc, .asf+.amc, .c3d, .gltf, .glb).
+// Throws InputError ("PATH:LINE: ..." or "PATH: byte N: ...") on anything it cannot read.
+Take load_take(const std::string& path, const LoadOptions& options = {});
+
+// Reads a whole file into memory; throws InputError when it cannot be opened or read, or
+// is larger than `max_bytes`.
+std::string read_file_bytes(const std::string& path, std::size_t max_bytes = std::size_t(1) << 31);
+
+}  // namespace labanseg

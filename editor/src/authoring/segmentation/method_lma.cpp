@@ -1,0 +1,632 @@
+// The LMA methods: PerLimbMethods whose per-limb work is analyse_limb_lma().
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <mutex>
+
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/segmentation/interval_decoder.h"
+#include "labanseg/authoring/segmentation/limb_signals.h"
+#include "labanseg/authoring/segmentation/lma_segmenter.h"
+#include "labanseg/authoring/segmentation/pair_score.h"
+#include "labanseg/authoring/segmentation/segment_merge.h"
+#include "labanseg/authoring/segmentation/track_gaps.h"
+#include "lma_methods.h"
+#include "per_limb_method.h"
+
+namespace labanseg {
+namespace {
+
+class LmaMethod : public PerLimbMethod {
+ public:
+  LmaMethod(std::string name, std::string description)
+      : name_(std::move(name)), description_(std::move(description)) {}
+
+  std::string name() const override { return name_; }
+  std::string description() const override { return description_; }
+
+ protected:
+  std::vector<ParamSpec> limb_params() const override {
+    ParamSpec search{"dense", 0.0, 0.0, 1.0, 1.0, "0|1",
+                     "0 = pruned search over end-effector speed minima [4.2], 1 = every segment 20-100 frames"};
+    search.tuned = false;
+    return {
+        search,
+        {"sigma_frames", 2.0, 0.0, 15.0, 1.0, "frames at 30 Hz", "Gaussian smoothing of the start/end scores"},
+        {"rise_threshold", 0.0, 0.0, 2.0, 0.02, "deviation (L1 of 12 outputs)",
+         "keep a score minimum only when the score rises by more than this after it"},
+        {"pruned_speed_threshold", 1.5, 0.1, 10.0, 0.5, "body units/s",
+         "pruned search: speed minima of the end effector below this are candidate boundaries"},
+    };
+  }
+
+  std::vector<Segment> segment_limb(const LimbInput& limb, const MethodParams& params) const override {
+    return analyse(limb, params).segments;
+  }
+
+  std::vector<ScoredPair> candidate_pairs_limb(const LimbInput& limb, const MethodParams& params) const override {
+    const LmaLimbAnalysis a = analyse(limb, params);
+    std::vector<ScoredPair> pairs;
+    pairs.reserve(a.candidates.size());
+    for (std::size_t c = 0; c < a.candidates.size(); ++c) {
+      // Low deviation = agreement = more likely a segment.
+      pairs.push_back(ScoredPair{a.candidates[c].first, a.candidates[c].last, -a.ensemble.deviation[c]});
+    }
+    return pairs;
+  }
+
+ private:
+  LmaLimbAnalysis analyse(const LimbInput& limb, const MethodParams& params) const {
+    if (limb.input == nullptr || limb.input->effort_model == nullptr) {
+      throw InputError("method " + name_ + " needs an Effort model (--model FILE)");
+    }
+    LmaOptions options = lma_options(params, limb.input->threads);
+    if (limb.input->tracks != nullptr) options.gaps = gap_spans(long_gaps(*limb.input->tracks));
+    return analyse_limb_lma(*limb.input->effort_model, limb.frames, limb.limb, options);
+  }
+
+  std::string name_, description_;
+};
+
+
+// `lma`: the paper's pruned search and shift ensemble per limb, scored by the pair score
+// (pair_score.h) instead of the raw deviation, decoded globally over all limbs (interval
+// scheduling) or, for the ablation, by the paper's row/column minima over the score band.
+class ScoredLmaMethod : public SegmentationMethod {
+ public:
+  std::string name() const override { return "lma"; }
+  std::string description() const override {
+    return "labanseg default: the paper's shift ensemble and pruned search over arms and legs, a "
+           "pair score of speed-minimum depth and Effort change points, global interval decoder "
+           "(docs/quality.md)";
+  }
+
+  std::vector<ParamSpec> params() const override {
+    std::vector<ParamSpec> specs;
+    ParamSpec search{"dense", 0.0, 0.0, 1.0, 1.0, "0|1",
+                     "0 = pruned search over end-effector speed minima [4.2], 1 = every segment 20-100 frames"};
+    search.tuned = false;
+    specs.push_back(search);
+    specs.push_back({"pruned_speed_threshold", 1.5, 0.1, 10.0, 0.5, "body units/s",
+                     "pruned search: speed minima of the end effector below this are candidate boundaries"});
+    for (int t = 0; t < kPairTermCount; ++t) {
+      const PairTerm term = static_cast<PairTerm>(t);
+      ParamSpec w{std::string("w_") + pair_term_name(term), default_weight(term), -4.0, 4.0, 0.5,
+                  "weight of a z-score", std::string("pair score: weight of the ") + pair_term_name(term) +
+                                             " term (pair_score.h); 0 = off"};
+      w.tuned = false;
+      specs.push_back(w);
+    }
+    ParamSpec window{"effort_window_frames", 20.0, 0.0, 60.0, 5.0, "frames at 30 Hz",
+                     "Effort windows before/after each candidate boundary (effort_change, effort_contrast); 0 = off"};
+    window.tuned = false;
+    specs.push_back(window);
+    ParamSpec decoder{"decoder", 1.0, 0.0, 1.0, 1.0, "0|1",
+                      "0 = the paper's row/column minima over the score band, per limb, limbs merged; "
+                      "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"};
+    decoder.tuned = false;
+    specs.push_back(decoder);
+    specs.push_back({"select_threshold", 0.0, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
+                     "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
+    // Default chosen on the tuning take of docs/quality.md (the throwing chain): the smallest gate
+    // at which its similarity stops improving (0 -> -3.5, 1 -> -1.0, 2, 3, 4 -> 0.0).
+    // Held fixed while tuning (as the limb count is) so that docs/quality.md can ablate it.
+    ParamSpec gate{"min_peak_speed", 2.0, 0.0, 10.0, 0.5, "body units/s",
+                   "decoder 1: a pair is eligible only when its limb's end effector reaches this speed inside it "
+                   "(0 = off); keeps still limbs (legs during arm gestures) from proposing motions"};
+    gate.tuned = false;
+    specs.push_back(gate);
+    specs.push_back({"sigma_frames", 2.0, 0.0, 15.0, 1.0, "frames at 30 Hz",
+                     "decoder 0: Gaussian smoothing of the start/end scores"});
+    specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
+                     "decoder 0: keep a score minimum only when the score rises by more than this after it"});
+    // Held fixed while tuning; docs/quality.md ablates longer candidates (they lost on the chains).
+    ParamSpec max_length{"max_length_s", kMaxSegmentFrames / 30.0, 1.0, 10.0, 0.5, "s",
+                         "longest candidate segment (the paper's 3.33 s); longer ones cost quadratically more pairs"};
+    max_length.tuned = false;
+    specs.push_back(max_length);
+    ParamSpec limbs{"limbs", 4.0, 2.0, 4.0, 2.0, "limbs",
+                    "2 = both arms (the paper's adjustment), 4 = arms and legs (whole body)"};
+    limbs.tuned = false;
+    specs.push_back(limbs);
+    ParamSpec arm{"arm", 0.0, 0.0, 2.0, 1.0, "0|1|2", "0 = both arms, 1 = right arm only, 2 = left arm only"};
+    arm.tuned = false;
+    specs.push_back(arm);
+    specs.push_back({"merge_threshold_s", 0.3, 0.0, 1.5, 0.1, "s",
+                     "decoder 0: segments of two limbs whose both boundaries are this close become their average"});
+    return specs;
+  }
+
+  std::vector<Segment> segment(const SegmentationInput& input, const MethodParams& params) const override {
+    return decode(score_limbs(input, params), params, nullptr);
+  }
+
+  std::vector<ScoredPair> candidate_pairs(const SegmentationInput& input,
+                                          const MethodParams& params) const override {
+    std::vector<ScoredPair> pairs;
+    for (const LimbScore& l : score_limbs(input, params)) {
+      for (std::size_t c = 0; c < l.analysis.candidates.size(); ++c) {
+        pairs.push_back(ScoredPair{l.analysis.candidates[c].first, l.analysis.candidates[c].last, l.score[c]});
+      }
+    }
+    return pairs;
+  }
+
+  std::vector<LmaLimbAnalysis> picture(const SegmentationInput& input, const MethodParams& params,
+                                       std::vector<Segment>* segments) const {
+    std::vector<LimbScore> limbs = score_limbs(input, params);
+    std::vector<std::vector<Segment>> per_limb;
+    const std::vector<Segment> merged = decode(limbs, params, &per_limb);
+    if (segments != nullptr) *segments = merged;
+    std::vector<LmaLimbAnalysis> out;
+    for (std::size_t k = 0; k < limbs.size(); ++k) {
+      LmaLimbAnalysis a = std::move(limbs[k].analysis);
+      const int n = a.band.frames();
+      // Dark = likely: the band holds -score, rescaled to [0, 1] over the candidates.
+      double lo = 0.0, hi = 1.0;
+      if (!limbs[k].score.empty()) {
+        lo = *std::min_element(limbs[k].score.begin(), limbs[k].score.end());
+        hi = *std::max_element(limbs[k].score.begin(), limbs[k].score.end());
+      }
+      const double span = hi > lo ? hi - lo : 1.0;
+      for (std::size_t c = 0; c < a.candidates.size(); ++c) {
+        a.band.set(a.candidates[c].first, a.candidates[c].last, static_cast<float>((hi - limbs[k].score[c]) / span));
+      }
+      const std::size_t frames_n = static_cast<std::size_t>(n);
+      a.start_score.assign(frames_n, 0.f);
+      a.end_score.assign(frames_n, 0.f);
+      a.start_smooth.assign(frames_n, 0.f);
+      a.end_smooth.assign(frames_n, 0.f);
+      start_end_scores(a.band, Span<float>(a.start_score), Span<float>(a.end_score));
+      const float sigma = static_cast<float>(param(params, "sigma_frames"));
+      gaussian_smooth(Span<const float>(a.start_score), sigma, Span<float>(a.start_smooth));
+      gaussian_smooth(Span<const float>(a.end_score), sigma, Span<float>(a.end_smooth));
+      a.segments = per_limb[k];
+      a.start_minima.clear();
+      a.end_minima.clear();
+      for (const Segment& s : a.segments) {
+        a.start_minima.push_back(s.start_frame30);
+        a.end_minima.push_back(s.end_frame30);
+      }
+      out.push_back(std::move(a));
+    }
+    return out;
+  }
+
+  std::size_t warm(const SegmentationInput& input, const MethodParams& params, const std::atomic<bool>* cancel) const {
+    if (input.effort_model == nullptr || !input.repeated) return 0;
+    const BodyTracks& tracks = require_tracks(input, name());
+    LmaOptions options = limb_analysis_options(input, params, tracks);
+    std::size_t computed = 0;
+    for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
+      const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
+      const std::shared_ptr<FeatureCacheSlot> slot = feature_cache_for(track_key(input, frames, limb));
+      std::unique_lock<std::mutex> hold(slot->mutex, std::try_to_lock);
+      if (!hold.owns_lock()) continue;  // an analysis of the track runs now
+      computed += warm_limb_lma(*input.effort_model, frames, slot->bind(options, frames, *input.effort_model), cancel);
+    }
+    return computed;
+  }
+
+  // speculate_lma_analyses() (lma_segmenter.h).
+  std::size_t speculate(const SegmentationInput& input, const MethodParams& params, double reach,
+                        const std::atomic<bool>* cancel) const {
+    if (input.effort_model == nullptr || !input.repeated || param(params, "dense") >= 0.5) return 0;
+    const BodyTracks& tracks = require_tracks(input, name());
+    const LmaOptions options = limb_analysis_options(input, params, tracks);
+    const double at = options.pruned_speed_threshold;
+    // A limb's boundaries are its speed minima below the threshold (pruned_boundaries), so
+    // they change only where the threshold passes a minimum's speed v: going up, at any
+    // threshold just above v (v joins); going down, at v itself (v and those above it leave).
+    // The slider may go either way: the nearest changes up and down of every limb come first
+    // (a limb's minima are often denser on one side), kSpeculatedPerLimb / 2 each way.
+    struct Guess {
+      std::size_t rank;  // 0 = the limb's nearest change in its direction
+      std::size_t limb;
+      double threshold;
+    };
+    std::vector<Guess> guesses;
+    const std::vector<Limb> limbs = selected_limbs(tracks, param(params, "limbs"), param(params, "arm"));
+    std::vector<std::vector<LimbFrame>> frames;
+    for (std::size_t i = 0; i < limbs.size(); ++i) {
+      frames.push_back(limb_frames(tracks, limbs[i]));
+      const std::vector<double> speed = distal_speed(frames.back(), 30.0, options.speed_sigma_s);
+      std::vector<double> up, down;
+      for (int m : local_minima(speed)) {
+        const double v = speed[static_cast<std::size_t>(m)];
+        if (v >= at && v <= at + reach) up.push_back(std::nextafter(v, 1e300));
+        if (v < at && v >= at - reach) down.push_back(v);
+      }
+      std::sort(up.begin(), up.end());
+      std::sort(down.begin(), down.end(), std::greater<double>());
+      for (std::size_t r = 0; r < kSpeculatedPerLimb / 2; ++r) {
+        if (r < up.size()) guesses.push_back({r, i, up[r]});
+        if (r < down.size()) guesses.push_back({r, i, down[r]});
+      }
+    }
+    std::stable_sort(guesses.begin(), guesses.end(), [](const Guess& a, const Guess& b) { return a.rank < b.rank; });
+    std::size_t computed = 0;
+    for (const Guess& g : guesses) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) break;
+      LmaOptions o = options;
+      o.pruned_speed_threshold = g.threshold;
+      o.cancel = cancel;
+      bool fresh = false;
+      try {
+        limb_entry(input, params, o, frames[g.limb], limbs[g.limb], &fresh);
+      } catch (const LmaCancelled&) {
+        break;
+      }
+      computed += fresh ? 1 : 0;
+    }
+    return computed;
+  }
+
+ private:
+  struct LimbScore {
+    Limb limb = Limb::kRightArm;
+    LmaLimbAnalysis analysis;
+    std::vector<double> score;  // one per analysis.candidates
+    std::vector<float> sorted_score;
+    std::vector<double> peak_speed;  // per candidate: the end effector's top speed inside, body units/s
+  };
+
+  static double default_weight(PairTerm term) {
+    switch (term) {
+      // Chosen by pair AUC on dev truth (docs/quality.md): the terms that raised it. The depth
+      // weight is shared half and half between the limb's own speed and the whole body's: pair
+      // AUC (defaults, held-out model) 0.867 / 0.869 / 0.648 -> 0.878 / 0.869 / 0.733 on the
+      // throwing chain / waving chain / 86_01.
+      case PairTerm::kDepth: return 0.5;
+      case PairTerm::kBodyDepth: return 0.5;
+      case PairTerm::kEffortContrast: return 1.0;
+      case PairTerm::kPosture: return 0.5;
+      default: return 0.0;
+    }
+  }
+
+  // What a limb's score depends on besides the weights; the ensemble run behind it is the
+  // cost, so it is kept for the last few limbs seen (the tuner re-segments the same takes with
+  // other decoder parameters many times).
+  struct CacheKey {
+    const BodyTracks* tracks = nullptr;
+    const EffortModel* model = nullptr;
+    std::size_t frames = 0;
+    double fingerprint = 0.0;  // guards against a new take at a reused address
+    Limb limb = Limb::kRightArm;
+    // Pruned search: the boundaries the speed threshold gives (a threshold that moves none of a
+    // limb's reuses its analysis); empty in the dense search.
+    std::vector<int> boundaries;
+    double dense = 0.0;
+    int window = 0, max_frames = 0;
+    bool operator==(const CacheKey& o) const {
+      return tracks == o.tracks && model == o.model && frames == o.frames && fingerprint == o.fingerprint &&
+             limb == o.limb && boundaries == o.boundaries && dense == o.dense && window == o.window &&
+             max_frames == o.max_frames;
+    }
+  };
+  struct CacheEntry {
+    CacheKey key;
+    std::shared_ptr<const LmaLimbAnalysis> analysis;
+    std::shared_ptr<const PairTerms> terms;
+    std::shared_ptr<const std::vector<double>> peak_speed;
+  };
+  // Enough for one take's limbs and the idle-time analyses around the threshold on show
+  // (speculate(): kSpeculatedPerLimb a limb); ~1 MB each on a 38 s take (the band).
+  static constexpr std::size_t kCacheEntries = 80;
+
+  // Raw range features of the last few limb tracks (RangeFeatureCache), when the input says
+  // the take is segmented repeatedly (the editor): a new pruned speed threshold or Effort
+  // window moves a few candidate boundaries, and only the frame ranges no earlier analysis of
+  // the track read are computed. The first analysis (opening a take) fills it, which costs
+  // the memory's first touch (measured on CMU 86_01 here: 0.3 -> 1.1 s for the four limbs;
+  // changes after it 0.3 -> ~0.1 s without the editor drawing). 4 tracks (one take's limbs) of
+  // at most 256 MB each (~90,000 ranges; 86_01's limbs read 14,000-31,000 at the default
+  // threshold, and the editor's idle-time warm-up (warm()) adds those one slider step up: at
+  // 128 MB it had no room, and the current candidates' rows were the oldest to go).
+  struct FeatureCacheSlot {
+    CacheKey track;  // the track fields only (tracks, model, frames, fingerprint, limb)
+    std::mutex mutex;  // held while an analysis reads or fills the cache (and the bank)
+    RangeFeatureCache cache{std::size_t{256} << 20};
+    FeatureBank bank;  // the track's, prepared by the first analysis (1.8-5 ms a limb on 86_01)
+    bool bank_ready = false;
+
+    // Options for an analysis of `frames` through this slot (the caller holds `mutex`).
+    LmaOptions bind(LmaOptions options, const std::vector<LimbFrame>& frames, const EffortModel& model) {
+      if (!bank_ready) {
+        prepare_limb_bank(model, frames, bank);
+        bank_ready = true;
+      }
+      options.feature_cache = &cache;
+      options.feature_bank = &bank;
+      return options;
+    }
+  };
+  static constexpr std::size_t kFeatureCaches = 4;
+
+  // `track`: track_key()'s fields only.
+  std::shared_ptr<FeatureCacheSlot> feature_cache_for(const CacheKey& track) const {
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    for (const std::shared_ptr<FeatureCacheSlot>& slot : feature_caches_) {
+      if (slot->track == track) return slot;
+    }
+    auto slot = std::make_shared<FeatureCacheSlot>();
+    slot->track = track;
+    feature_caches_.push_back(slot);
+    if (feature_caches_.size() > kFeatureCaches) feature_caches_.erase(feature_caches_.begin());
+    return slot;
+  }
+
+  static double fingerprint(const std::vector<LimbFrame>& frames) {
+    double f = 0.0;
+    for (std::size_t i = 0; i < frames.size(); i += 97) {
+      f += double(frames[i].distal.x) * 1.3 + double(frames[i].distal.y) * 0.7 + double(frames[i].middle.z);
+    }
+    return f;
+  }
+
+  // The analysis options of every limb for `params` (the Effort windows only when a pair term reads them).
+  static LmaOptions limb_analysis_options(const SegmentationInput& input, const MethodParams& params,
+                                          const BodyTracks& tracks) {
+    const bool effort_windows = param(params, std::string("w_") + pair_term_name(PairTerm::kEffortChange)) != 0.0 ||
+                                param(params, std::string("w_") + pair_term_name(PairTerm::kEffortContrast)) != 0.0;
+    LmaOptions options = lma_options(params, input.threads);
+    options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
+    options.max_segment_frames = static_cast<int>(std::lround(param(params, "max_length_s") * 30.0));
+    options.gaps = gap_spans(long_gaps(tracks));  // no candidate across a long gap (track_gaps.h)
+    return options;
+  }
+
+  // The track fields of a key (what a FeatureCacheSlot is for).
+  static CacheKey track_key(const SegmentationInput& input, const std::vector<LimbFrame>& frames, Limb limb) {
+    CacheKey key;
+    key.tracks = input.tracks;
+    key.model = input.effort_model;
+    key.frames = frames.size();
+    key.fingerprint = fingerprint(frames);
+    key.limb = limb;
+    return key;
+  }
+
+  static CacheKey limb_key(const SegmentationInput& input, const MethodParams& params, const LmaOptions& options,
+                           const std::vector<LimbFrame>& frames, Limb limb) {
+    CacheKey key = track_key(input, frames, limb);
+    if (options.search == SearchMode::kPruned) key.boundaries = pruned_boundaries(frames, options);
+    key.dense = param(params, "dense");
+    key.window = options.effort_window_frames;
+    key.max_frames = options.max_segment_frames;
+    return key;
+  }
+
+  // The limb's analysis for `options` with its pair terms and peak speeds: the cached one when
+  // an earlier call made it (it becomes the most recently used), else computed (through the
+  // track's feature cache when the take is segmented repeatedly) and kept. `computed` (optional)
+  // says which. Throws what analyse_limb_lma() throws; a cancelled analysis is not kept.
+  CacheEntry limb_entry(const SegmentationInput& input, const MethodParams& params, const LmaOptions& options,
+                        const std::vector<LimbFrame>& frames, Limb limb, bool* computed = nullptr) const {
+    const CacheKey key = limb_key(input, params, options, frames, limb);
+    if (computed != nullptr) *computed = false;
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      const auto it = std::find_if(cache_.begin(), cache_.end(), [&](const CacheEntry& e) { return e.key == key; });
+      if (it != cache_.end()) {
+        std::rotate(it, it + 1, cache_.end());
+        return cache_.back();
+      }
+    }
+    // When the take is segmented repeatedly: the track's feature cache, unless another
+    // analysis of the same track holds it now.
+    const std::shared_ptr<FeatureCacheSlot> slot =
+        input.repeated ? feature_cache_for(track_key(input, frames, limb)) : nullptr;
+    std::unique_lock<std::mutex> hold;
+    if (slot) hold = std::unique_lock<std::mutex>(slot->mutex, std::try_to_lock);
+    const LmaOptions limb_options = hold.owns_lock() ? slot->bind(options, frames, *input.effort_model) : options;
+    auto analysis = std::make_shared<LmaLimbAnalysis>(analyse_limb_lma(*input.effort_model, frames, limb, limb_options));
+    if (hold.owns_lock()) hold.unlock();
+    const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
+    PairTermInput in;
+    in.speed = &speed;
+    in.frames = &frames;
+    in.candidates = &analysis->candidates;
+    in.ensemble = &analysis->ensemble;
+    if (!analysis->boundary_before.empty()) {
+      in.boundary_effort =
+          BoundaryEffort{&analysis->candidate_frames, &analysis->boundary_before, &analysis->boundary_after};
+    }
+    CacheEntry entry;
+    entry.key = key;
+    entry.terms = std::make_shared<const PairTerms>(compute_pair_terms(in));
+    entry.peak_speed = std::make_shared<const std::vector<double>>(peak_speeds(speed, analysis->candidates));
+    entry.analysis = std::move(analysis);
+    if (computed != nullptr) *computed = true;
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    cache_.push_back(entry);
+    if (cache_.size() > kCacheEntries) cache_.erase(cache_.begin());  // the least recently used
+    return entry;
+  }
+
+  std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {
+    if (input.effort_model == nullptr) throw InputError("method lma needs an Effort model (--model FILE)");
+    const BodyTracks& tracks = require_tracks(input, name());
+    PairWeights weights{};
+    for (int t = 0; t < kPairTermCount; ++t) {
+      weights[static_cast<std::size_t>(t)] =
+          param(params, std::string("w_") + pair_term_name(static_cast<PairTerm>(t)));
+    }
+    const LmaOptions options = limb_analysis_options(input, params, tracks);
+    const std::vector<Limb> limbs = selected_limbs(tracks, param(params, "limbs"), param(params, "arm"));
+    const std::vector<double> body_speed = weights[static_cast<std::size_t>(PairTerm::kBodyDepth)] != 0.0
+                                               ? whole_body_speed(tracks, limbs, options.speed_sigma_s)
+                                               : std::vector<double>();
+    std::vector<LimbScore> out;
+    PairTerms all_terms;
+    for (Limb limb : limbs) {
+      const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
+      const CacheEntry entry = limb_entry(input, params, options, frames, limb);
+      LimbScore l;
+      l.limb = limb;
+      l.analysis = *entry.analysis;
+      l.peak_speed = *entry.peak_speed;
+      for (std::size_t t = 0; t < all_terms.size(); ++t) {
+        all_terms[t].insert(all_terms[t].end(), (*entry.terms)[t].begin(), (*entry.terms)[t].end());
+      }
+      if (!body_speed.empty()) {  // depends on every limb, so it is not cached with the limb's terms
+        std::vector<double>& body = all_terms[static_cast<std::size_t>(PairTerm::kBodyDepth)];
+        body.resize(body.size() - l.analysis.candidates.size());
+        for (const CandidateSpan& c : l.analysis.candidates) body.push_back(depth_term(body_speed, c.first, c.last));
+      }
+      out.push_back(std::move(l));
+    }
+    // z-scores over every limb's candidates together, so that a limb that hardly moves (a leg
+    // during arm gestures) does not get its own best candidates inflated to the arms' level.
+    const std::vector<double> score = combine_pair_terms(all_terms, weights);
+    std::size_t offset = 0;
+    for (LimbScore& l : out) {
+      const std::size_t n = l.analysis.candidates.size();
+      l.score.assign(score.begin() + static_cast<std::ptrdiff_t>(offset),
+                     score.begin() + static_cast<std::ptrdiff_t>(offset + n));
+      offset += n;
+      l.sorted_score.assign(l.score.begin(), l.score.end());
+      std::sort(l.sorted_score.begin(), l.sorted_score.end());
+    }
+    return out;
+  }
+
+  // Per 30 Hz frame the fastest of the selected limbs' end effectors (body frame) and of the
+  // pelvis in the world (its travel: walking, turning on the spot shows in the legs), body units/s.
+  static std::vector<double> whole_body_speed(const BodyTracks& tracks, const std::vector<Limb>& limbs, double sigma_s) {
+    std::vector<double> body(static_cast<std::size_t>(tracks.frame_count()), 0.0);
+    for (Limb limb : limbs) {
+      const std::vector<double> s = distal_speed(limb_frames(tracks, limb), tracks.fps, sigma_s);
+      for (std::size_t f = 0; f < body.size() && f < s.size(); ++f) body[f] = std::max(body[f], s[f]);
+    }
+    std::vector<LimbFrame> pelvis(body.size());
+    const float scale = tracks.body_scale_m > 0.f ? tracks.body_scale_m : 1.f;
+    for (std::size_t f = 0; f < body.size(); ++f) pelvis[f].distal = tracks.world[f][JointRole::kPelvis] * (1.f / scale);
+    const std::vector<double> travel = distal_speed(pelvis, tracks.fps, sigma_s);
+    for (std::size_t f = 0; f < body.size(); ++f) body[f] = std::max(body[f], travel[f]);
+    return body;
+  }
+
+  // The end effector's top speed over each candidate (body units/s).
+  static std::vector<double> peak_speeds(const std::vector<double>& speed, const std::vector<CandidateSpan>& candidates) {
+    std::vector<double> peaks;
+    peaks.reserve(candidates.size());
+    for (const CandidateSpan& c : candidates) {
+      double peak = 0.0;
+      for (int f = std::max(0, c.first); f <= c.last && f < static_cast<int>(speed.size()); ++f) {
+        peak = std::max(peak, speed[static_cast<std::size_t>(f)]);
+      }
+      peaks.push_back(peak);
+    }
+    return peaks;
+  }
+
+  mutable std::mutex cache_mutex_;
+  mutable std::vector<CacheEntry> cache_;
+  mutable std::vector<std::shared_ptr<FeatureCacheSlot>> feature_caches_;
+
+  // A segment for candidate c of limb l: its Effort and the share of the limb's candidates it
+  // outscores as confidence.
+  static Segment make_segment(const LimbScore& l, std::size_t c) {
+    Segment seg;
+    seg.start_frame30 = l.analysis.candidates[c].first;
+    seg.end_frame30 = l.analysis.candidates[c].last;
+    seg.limb = limb_name(l.limb);
+    const auto below = std::lower_bound(l.sorted_score.begin(), l.sorted_score.end(), static_cast<float>(l.score[c]));
+    seg.confidence = l.sorted_score.empty()
+                         ? 0.0
+                         : static_cast<double>(below - l.sorted_score.begin()) / static_cast<double>(l.sorted_score.size());
+    seg.has_effort = true;
+    std::copy(&l.analysis.ensemble.mean_outputs[c * kEffortOutputCount],
+              &l.analysis.ensemble.mean_outputs[(c + 1) * kEffortOutputCount], seg.effort.begin());
+    return seg;
+  }
+
+  std::vector<Segment> decode(const std::vector<LimbScore>& limbs, const MethodParams& params,
+                              std::vector<std::vector<Segment>>* per_limb_out) const {
+    std::vector<std::vector<Segment>> per_limb(limbs.size());
+    std::vector<Segment> out;
+    if (param(params, "decoder") >= 0.5) {
+      const double threshold = param(params, "select_threshold");
+      const double min_peak = param(params, "min_peak_speed");
+      std::vector<WeightedInterval> intervals;
+      std::vector<std::pair<std::size_t, std::size_t>> source;  // (limb, candidate)
+      for (std::size_t k = 0; k < limbs.size(); ++k) {
+        for (std::size_t c = 0; c < limbs[k].score.size(); ++c) {
+          if (limbs[k].peak_speed[c] < min_peak) continue;  // the limb hardly moves: not a motion
+          intervals.push_back({limbs[k].analysis.candidates[c].first, limbs[k].analysis.candidates[c].last,
+                               limbs[k].score[c] - threshold});
+          source.push_back({k, c});
+        }
+      }
+      for (int i : best_interval_set(intervals)) {
+        const auto [k, c] = source[static_cast<std::size_t>(i)];
+        out.push_back(make_segment(limbs[k], c));
+        per_limb[k].push_back(out.back());
+      }
+    } else {
+      BoundaryParams bp;
+      bp.sigma_frames = static_cast<float>(param(params, "sigma_frames"));
+      bp.rise_threshold = static_cast<float>(param(params, "rise_threshold"));
+      for (std::size_t k = 0; k < limbs.size(); ++k) {
+        const LimbScore& l = limbs[k];
+        SegmentBand band(l.analysis.band.frames());
+        for (std::size_t c = 0; c < l.score.size(); ++c) {
+          band.set(l.analysis.candidates[c].first, l.analysis.candidates[c].last, static_cast<float>(-l.score[c]));
+        }
+        for (const FrameSpan& span : detect_segments(band, bp)) {
+          const auto it = std::find_if(l.analysis.candidates.begin(), l.analysis.candidates.end(),
+                                       [&](const CandidateSpan& c) { return c.first == span.first && c.last == span.last; });
+          if (it == l.analysis.candidates.end()) continue;
+          per_limb[k].push_back(make_segment(l, static_cast<std::size_t>(it - l.analysis.candidates.begin())));
+        }
+      }
+      out = merge_limb_segments(per_limb, param(params, "merge_threshold_s"), 30.0);
+    }
+    std::sort(out.begin(), out.end(), [](const Segment& a, const Segment& b) {
+      return a.start_frame30 != b.start_frame30 ? a.start_frame30 < b.start_frame30 : a.end_frame30 < b.end_frame30;
+    });
+    if (per_limb_out != nullptr) *per_limb_out = std::move(per_limb);
+    return out;
+  }
+};
+
+}  // namespace
+
+LmaOptions lma_options(const MethodParams& params, int threads) {
+  LmaOptions o;
+  o.search = param(params, "dense") >= 0.5 ? SearchMode::kDense : SearchMode::kPruned;
+  o.boundaries.sigma_frames = static_cast<float>(param(params, "sigma_frames"));
+  o.boundaries.rise_threshold = static_cast<float>(param(params, "rise_threshold"));
+  o.pruned_speed_threshold = param(params, "pruned_speed_threshold");
+  o.threads = threads < 1 ? 1 : threads;
+  return o;
+}
+
+std::unique_ptr<SegmentationMethod> make_lma_paper_method() {
+  return std::make_unique<LmaMethod>(
+      "lma-paper", "Bouchard & Badler 2015: shift-ensemble deviation over both arms, row/column minima, arms merged");
+}
+
+std::unique_ptr<SegmentationMethod> make_lma_method() { return std::make_unique<ScoredLmaMethod>(); }
+
+std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input, const MethodParams& params,
+                                                 std::vector<Segment>* segments) {
+  // The shared instance, so that the picture reuses the limb analyses its segmentation cached.
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->picture(input, params, segments);
+}
+
+std::size_t warm_lma_range_features(const SegmentationInput& input, const MethodParams& params,
+                                    const std::atomic<bool>* cancel) {
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->warm(input, params, cancel);
+}
+
+std::size_t speculate_lma_analyses(const SegmentationInput& input, const MethodParams& params, double reach,
+                                   const std::atomic<bool>* cancel) {
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->speculate(input, params, reach, cancel);
+}
+
+}  // namespace labanseg

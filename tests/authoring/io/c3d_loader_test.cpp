@@ -1,0 +1,760 @@
+// C3D reader: the real HDM05 take (44 markers, float, Intel, 120 fps), DEC and MIPS variants
+// converted from it, malformed files made from its bytes, and synthetic files with known
+// answers (int16 storage, analog samples, units, LABELS2, up-axis rules, gaps).
+#include "labanseg/authoring/io/c3d_loader.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+
+#include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
+#include "test_data.h"
+
+using namespace labanseg;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Byte helpers (the test writes Intel files and converts them to DEC / MIPS itself).
+
+void put_u16(std::string& b, std::size_t at, std::uint16_t v) {
+  b[at] = static_cast<char>(v & 0xFF);
+  b[at + 1] = static_cast<char>(v >> 8);
+}
+std::uint16_t get_u16(const std::string& b, std::size_t at) {
+  return static_cast<std::uint16_t>(static_cast<std::uint8_t>(b[at]) |
+                                    (static_cast<std::uint8_t>(b[at + 1]) << 8));
+}
+void put_f32(std::string& b, std::size_t at, float v) {
+  std::uint32_t u;
+  std::memcpy(&u, &v, 4);
+  for (int k = 0; k < 4; ++k)
+    b[at + static_cast<std::size_t>(k)] = static_cast<char>((u >> (8 * k)) & 0xFF);
+}
+float get_f32(const std::string& b, std::size_t at) {
+  std::uint32_t u = 0;
+  for (int k = 0; k < 4; ++k)
+    u |= std::uint32_t(static_cast<std::uint8_t>(b[at + static_cast<std::size_t>(k)])) << (8 * k);
+  float v;
+  std::memcpy(&v, &u, 4);
+  return v;
+}
+void append_u16(std::string& b, std::uint16_t v) {
+  b.push_back(static_cast<char>(v & 0xFF));
+  b.push_back(static_cast<char>(v >> 8));
+}
+void append_f32(std::string& b, float v) {
+  b.append(4, '\0');
+  put_f32(b, b.size() - 4, v);
+}
+
+// Where one parameter of an Intel-order file lives.
+struct ParamAt {
+  std::size_t record = 0;  // first byte of the record
+  std::size_t type = 0;    // the element-size byte
+  std::size_t data = 0;    // first data byte
+  int element = 0;         // -1, 1, 2, 4
+  std::size_t count = 0;   // elements
+};
+
+// Walks the parameter section of an Intel-order file: "GROUP:NAME" -> where it is.
+// `offset_fields` (optional) receives the position of every record's next-record offset.
+std::map<std::string, ParamAt> parameter_map(const std::string& b,
+                                             std::vector<std::size_t>* offset_fields = nullptr) {
+  std::map<std::string, ParamAt> out;
+  std::map<int, std::string> groups;
+  std::vector<std::pair<int, std::pair<std::string, ParamAt>>> params;
+  std::size_t at = (static_cast<std::uint8_t>(b[0]) - 1u) * 512 + 4;
+  while (true) {
+    const int name_length = std::abs(static_cast<std::int8_t>(b[at]));
+    const int group = static_cast<std::int8_t>(b[at + 1]);
+    if (name_length == 0) break;
+    const std::string name = b.substr(at + 2, static_cast<std::size_t>(name_length));
+    const std::size_t offset_at = at + 2 + static_cast<std::size_t>(name_length);
+    const auto offset = static_cast<std::int16_t>(get_u16(b, offset_at));
+    if (offset_fields) offset_fields->push_back(offset_at);
+    if (group < 0) {
+      groups[-group] = name;
+    } else {
+      ParamAt p;
+      p.record = at;
+      p.type = offset_at + 2;
+      p.element = static_cast<std::int8_t>(b[p.type]);
+      const std::size_t dims = static_cast<std::uint8_t>(b[p.type + 1]);
+      p.count = 1;
+      for (std::size_t d = 0; d < dims; ++d)
+        p.count *= static_cast<std::uint8_t>(b[p.type + 2 + d]);
+      p.data = p.type + 2 + dims;
+      params.push_back({group, {name, p}});
+    }
+    if (offset == 0) break;
+    at = offset_at + static_cast<std::size_t>(offset);
+  }
+  for (const auto& [group, entry] : params) out[groups[group] + ":" + entry.first] = entry.second;
+  return out;
+}
+
+// IEEE single (little-endian bytes at `at`) rewritten in place as a DEC F-float: exponent + 2,
+// the two 16-bit words swapped.
+void ieee_to_dec(std::string& b, std::size_t at) {
+  std::uint32_t u;
+  const float v = get_f32(b, at);
+  std::memcpy(&u, &v, 4);
+  std::uint32_t exponent = (u >> 23) & 0xFF;
+  std::uint16_t high = 0, low = 0;
+  if (exponent != 0) {
+    REQUIRE(exponent + 2 <= 255);
+    exponent += 2;
+    high = static_cast<std::uint16_t>(((u >> 31) << 15) | (exponent << 7) | ((u >> 16) & 0x7F));
+    low = static_cast<std::uint16_t>(u & 0xFFFF);
+  }
+  put_u16(b, at, high);
+  put_u16(b, at + 2, low);
+}
+void swap16(std::string& b, std::size_t at) {
+  std::swap(b[at], b[at + 1]);
+}
+void swap32(std::string& b, std::size_t at) {
+  std::swap(b[at], b[at + 3]);
+  std::swap(b[at + 1], b[at + 2]);
+}
+
+enum class Target { kDec, kMips };
+
+// Converts an Intel file to DEC (floats only) or MIPS (every number big-endian): the
+// header's numbers, every parameter record, and the whole data section.
+std::string convert(std::string b, Target target) {
+  const auto num16 = [&](std::size_t at) {
+    if (target == Target::kMips) swap16(b, at);
+  };
+  const auto num32 = [&](std::size_t at) {
+    if (target == Target::kMips)
+      swap32(b, at);
+    else
+      ieee_to_dec(b, at);
+  };
+  const bool float_storage = get_f32(b, 12) < 0;
+  const std::size_t points = get_u16(b, 2), analog = get_u16(b, 4);
+  const std::size_t frames = std::size_t(get_u16(b, 8)) - get_u16(b, 6) + 1;
+  const std::size_t data = (std::size_t(get_u16(b, 16)) - 1) * 512;
+  std::vector<std::size_t> offset_fields;
+  const std::map<std::string, ParamAt> params = parameter_map(b, &offset_fields);  // Intel order
+  for (std::size_t word : {2, 3, 4, 5, 6, 9, 10}) num16(2 * (word - 1));
+  num32(12);
+  num32(20);
+  for (std::size_t at : offset_fields) num16(at);
+  for (const auto& [name, p] : params) {
+    for (std::size_t k = 0; k < p.count; ++k) {
+      if (p.element == 2) num16(p.data + 2 * k);
+      if (p.element == 4) num32(p.data + 4 * k);
+    }
+  }
+  const std::size_t values = frames * (4 * points + analog);
+  for (std::size_t k = 0; k < values; ++k) {
+    if (float_storage)
+      num32(data + 4 * k);
+    else
+      num16(data + 2 * k);
+  }
+  b[(static_cast<std::uint8_t>(b[0]) - 1u) * 512 + 3] =
+      static_cast<char>(target == Target::kDec ? 85 : 86);
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------
+// A minimal Intel C3D writer for synthetic takes with known answers.
+
+struct Synthetic {
+  std::vector<std::string> labels;
+  int frames = 0;
+  float rate = 100.0f;
+  float scale = 0.5f;  // < 0: float storage
+  std::string units = "mm";
+  int analog_per_frame = 0;
+  std::vector<std::pair<std::string, std::string>> extra_point_strings;  // e.g. {"Y_SCREEN", "+Y"}
+  // Frame-major positions in file units, and which samples are missing.
+  std::vector<Eigen::Vector3d> xyz;
+  std::vector<bool> missing;
+  Eigen::Vector3d& at(int f, int j) {
+    return xyz[static_cast<std::size_t>(f) * labels.size() + static_cast<std::size_t>(j)];
+  }
+  void resize() {
+    xyz.assign(static_cast<std::size_t>(frames) * labels.size(), Eigen::Vector3d::Zero());
+    missing.assign(xyz.size(), false);
+  }
+  void set_missing(int j, int first, int last) {
+    for (int f = first; f <= last; ++f)
+      missing[static_cast<std::size_t>(f) * labels.size() + static_cast<std::size_t>(j)] = true;
+  }
+};
+
+void append_record(std::string& section, int group, const std::string& name, int element,
+                   const std::vector<int>& dims, const std::string& data) {
+  section.push_back(static_cast<char>(name.size()));
+  section.push_back(static_cast<char>(group));
+  section += name;
+  append_u16(section, static_cast<std::uint16_t>(2 + 2 + dims.size() + data.size() + 1));
+  section.push_back(static_cast<char>(element));
+  section.push_back(static_cast<char>(dims.size()));
+  for (int d : dims) section.push_back(static_cast<char>(d));
+  section += data;
+  section.push_back('\0');  // no description
+}
+
+void append_strings(std::string& section, const std::string& name,
+                    const std::vector<std::string>& values, std::size_t width) {
+  std::string data;
+  for (const std::string& v : values) data += v + std::string(width - v.size(), ' ');
+  append_record(section, 1, name, -1, {static_cast<int>(width), static_cast<int>(values.size())},
+                data);
+}
+
+std::string write_c3d(const Synthetic& s) {
+  const bool floats = s.scale < 0;
+  const std::size_t points = s.labels.size();
+  std::string section;
+  // Group POINT (id 1).
+  section.push_back(5);
+  section.push_back(-1);
+  section += "POINT";
+  append_u16(section, 3);
+  section.push_back('\0');
+  std::string v;
+  append_u16(v, static_cast<std::uint16_t>(points));
+  append_record(section, 1, "USED", 2, {}, v);
+  v.clear();
+  append_f32(v, s.scale);
+  append_record(section, 1, "SCALE", 4, {}, v);
+  v.clear();
+  append_f32(v, s.rate);
+  append_record(section, 1, "RATE", 4, {}, v);
+  append_record(section, 1, "UNITS", -1, {static_cast<int>(s.units.size())}, s.units);
+  for (const auto& [name, value] : s.extra_point_strings) {
+    append_record(section, 1, name, -1, {static_cast<int>(value.size())}, value);
+  }
+  std::size_t width = 4;
+  for (const std::string& l : s.labels) width = std::max(width, l.size());
+  for (std::size_t first = 0, k = 1; first < points; first += 255, ++k) {
+    const std::vector<std::string> chunk(
+        s.labels.begin() + static_cast<std::ptrdiff_t>(first),
+        s.labels.begin() + static_cast<std::ptrdiff_t>(std::min(points, first + 255)));
+    append_strings(section, k == 1 ? "LABELS" : "LABELS" + std::to_string(k), chunk, width);
+  }
+  const std::size_t data_start_at = section.size();
+  append_record(section, 1, "DATA_START", 2, {}, std::string(2, '\0'));
+  section.push_back('\0');  // end of the section
+  section.push_back('\0');
+  const std::size_t blocks = (section.size() + 4 + 511) / 512;
+  const std::uint16_t data_block = static_cast<std::uint16_t>(2 + blocks);
+  put_u16(section, data_start_at + 2 + 10 + 2 + 2, data_block);
+
+  std::string b(512, '\0');
+  b[0] = 2;
+  b[1] = 0x50;
+  put_u16(b, 2, static_cast<std::uint16_t>(points));
+  put_u16(b, 4, static_cast<std::uint16_t>(s.analog_per_frame));
+  put_u16(b, 6, 1);
+  put_u16(b, 8, static_cast<std::uint16_t>(s.frames));
+  put_f32(b, 12, s.scale);
+  put_u16(b, 16, data_block);
+  put_f32(b, 20, s.rate);
+  std::string params(4, '\0');
+  params[1] = 0x50;
+  params[2] = static_cast<char>(blocks);
+  params[3] = 84;
+  params += section;
+  params.resize(blocks * 512, '\0');
+  b += params;
+  for (int f = 0; f < s.frames; ++f) {
+    for (std::size_t j = 0; j < points; ++j) {
+      const std::size_t i = static_cast<std::size_t>(f) * points + j;
+      const Eigen::Vector3d& p = s.xyz[i];
+      if (floats) {
+        for (int c = 0; c < 3; ++c) append_f32(b, static_cast<float>(p[c]));
+        append_f32(b, s.missing[i] ? -1.0f : 1.0f);
+      } else {
+        for (int c = 0; c < 3; ++c) {
+          append_u16(b, static_cast<std::uint16_t>(
+                            static_cast<std::int16_t>(std::lround(p[c] / s.scale))));
+        }
+        append_u16(b, s.missing[i] ? 0xFFFF : 0x0102);
+      }
+    }
+    for (int a = 0; a < s.analog_per_frame; ++a) {  // junk that must be skipped
+      if (floats)
+        append_f32(b, 9999.0f);
+      else
+        append_u16(b, 0x7ABC);
+    }
+  }
+  b.resize((b.size() + 511) / 512 * 512, '\0');
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------
+
+std::string hdm05_c3d_path() {
+  return test::data_path("hdm05/HDM_dg_06-03_03_120.c3d");
+}
+
+// Expects parse_c3d to throw a one-line "PATH: byte N: ..." error containing `text`.
+void expect_byte_error(const std::string& bytes, const std::string& text, std::uint64_t byte) {
+  try {
+    parse_c3d(bytes, "bad.c3d");
+    FAIL("expected an InputError containing: " << text);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find('\n') == std::string::npos);
+    CHECK(what.rfind("bad.c3d: byte " + std::to_string(byte) + ": ", 0) == 0);
+    CHECK(what.find(text) != std::string::npos);
+  }
+}
+
+int index_of(const Take& take, const std::string& name) {
+  const int j = take.skeleton.find(name);
+  REQUIRE_MESSAGE(j >= 0, "no marker " << name);
+  return j;
+}
+
+// Position of marker `j` on frame `f` in the file's raw float data (HDM05: float storage).
+Eigen::Vector3d raw_hdm05(const std::string& b, int f, int j) {
+  const std::size_t at =
+      9 * 512 + (static_cast<std::size_t>(f) * 44 + static_cast<std::size_t>(j)) * 16;
+  return Eigen::Vector3d(get_f32(b, at), get_f32(b, at + 4), get_f32(b, at + 8));
+}
+
+}  // namespace
+
+TEST_CASE("C3D: the HDM05 take reads as 44 named markers at 120 fps, in metres, Y up") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string bytes = read_file_bytes(hdm05_c3d_path());
+  const Take take = load_c3d(hdm05_c3d_path());
+  CHECK(take.format == TakeFormat::kC3d);
+  CHECK(take.skeleton.joint_count() == 44);
+  CHECK(take.frame_count == 202);  // header frames 2925..3126
+  CHECK(take.fps == doctest::Approx(120.0));
+  CHECK(take.skeleton.joints[0].name == "*0");
+  CHECK(take.skeleton.joints[3].name == "Daniel:LFHD");  // prefix kept, trailing spaces gone
+  CHECK(take.skeleton.joints[43].name == "Daniel:RMT5");
+  CHECK(take.gaps.empty());
+  CHECK(take.present.size() == 44u * 202u);
+  for (const Joint& j : take.skeleton.joints) CHECK(j.parent == -1);
+
+  // Lab frame is Z-up in millimetres: (x, y, z) mm -> (x, z, -y) / 1000 m.
+  for (int f : {0, 101, 201}) {
+    for (int j : {3, 16, 40}) {
+      const Eigen::Vector3d raw = raw_hdm05(bytes, f, j);
+      const Eigen::Vector3d& p = take.local_at(f, j).translation;
+      CHECK(p.x() == doctest::Approx(raw.x() / 1000.0));
+      CHECK(p.y() == doctest::Approx(raw.z() / 1000.0));
+      CHECK(p.z() == doctest::Approx(-raw.y() / 1000.0));
+    }
+  }
+  // Frame 1 of the file: LFHD at (1279, 1088, 1755) mm in the lab.
+  CHECK(take.local_at(0, 3).translation.y() == doctest::Approx(1.755).epsilon(0.001));
+
+  // A person: the head markers sit well above the ankles and the toes near the floor.
+  const int lfhd = index_of(take, "Daniel:LFHD"), lank = index_of(take, "Daniel:LANK");
+  const int rank = index_of(take, "Daniel:RANK"), ltoe = index_of(take, "Daniel:LTOE");
+  double min_height = 1e9, max_height = 0, min_toe = 1e9;
+  for (int f = 0; f < take.frame_count; ++f) {
+    const double ankle =
+        std::min(take.local_at(f, lank).translation.y(), take.local_at(f, rank).translation.y());
+    const double h = take.local_at(f, lfhd).translation.y() - ankle;
+    min_height = std::min(min_height, h);
+    max_height = std::max(max_height, h);
+    min_toe = std::min(min_toe, take.local_at(f, ltoe).translation.y());
+  }
+  MESSAGE("HDM05 head-over-lowest-ankle height: " << min_height << " .. " << max_height << " m");
+  CHECK(min_height > 1.5);  // measured 1.545 .. 1.634 m
+  CHECK(max_height < 1.7);
+  CHECK(min_toe > -0.05);
+  CHECK(min_toe < 0.15);
+
+  bool told_up = false;
+  for (const std::string& n : take.notes)
+    told_up |= n.find("up axis +Z from the head markers") != std::string::npos;
+  CHECK(told_up);
+  CHECK(take_roles(take).has_required());
+}
+
+TEST_CASE("C3D: DEC and MIPS variants of the HDM05 take read back to the same values") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string intel = read_file_bytes(hdm05_c3d_path());
+  const Take reference = parse_c3d(intel, "intel.c3d");
+  for (Target target : {Target::kDec, Target::kMips}) {
+    const std::string bytes = convert(intel, target);
+    CAPTURE(static_cast<int>(target));
+    REQUIRE(bytes != intel);
+    if (target == Target::kDec) {
+      // Frame rate 120.0: IEEE 0x42F00000 (exponent 133); as a DEC F-float exponent 135,
+      // the sign/exponent word first: 0x43F0, 0x0000 = (0.5 + 0.4375) * 2^(135 - 128).
+      CHECK(get_u16(intel, 22) == 0x42F0);
+      CHECK(get_u16(bytes, 20) == 0x43F0);
+      CHECK(get_u16(bytes, 22) == 0x0000);
+    }
+    const Take take = parse_c3d(bytes, "converted.c3d");
+    REQUIRE(take.skeleton.joint_count() == 44);
+    REQUIRE(take.frame_count == 202);
+    CHECK(take.fps == 120.0);
+    for (int j = 0; j < 44; ++j)
+      CHECK(take.skeleton.joints[j].name == reference.skeleton.joints[j].name);
+    bool same = true;
+    for (std::size_t i = 0; i < take.local.size(); ++i) {
+      same &= take.local[i].translation == reference.local[i].translation;
+    }
+    CHECK(same);
+    bool named = false;
+    for (const std::string& n : take.notes) {
+      named |=
+          n.find(target == Target::kDec ? "DEC processor" : "MIPS processor") != std::string::npos;
+    }
+    CHECK(named);
+  }
+}
+
+TEST_CASE("C3D: malformed files give one-line errors with a byte offset") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string good = read_file_bytes(hdm05_c3d_path());
+  const std::map<std::string, ParamAt> params = parameter_map(good);
+  REQUIRE(params.count("POINT:USED"));
+  REQUIRE(params.count("POINT:LABELS"));
+  REQUIRE(params.count("TRIAL:ACTUAL_END_FIELD"));
+
+  expect_byte_error(good.substr(0, 300), "shorter than the 512-byte C3D header", 300);
+  expect_byte_error("", "shorter than the 512-byte C3D header", 0);
+  {
+    std::string b = good;
+    b[1] = 0x51;
+    expect_byte_error(b, "expected the C3D key byte 0x50, found 0x51", 1);
+  }
+  {
+    std::string b = good.substr(0, 4096);
+    b[0] = static_cast<char>(200);
+    expect_byte_error(b, "past the end of the file (4096 bytes)", 0);
+  }
+  {
+    std::string b = good;
+    b[512 + 3] = 99;
+    expect_byte_error(b, "unknown processor type 99 (expected 84 Intel, 85 DEC or 86 MIPS)", 515);
+  }
+  // Truncated data: 202 frames x 44 markers x 16 bytes from byte 4608.
+  expect_byte_error(good.substr(0, 100000), "should hold 142208 bytes", 4608);
+  expect_byte_error(good.substr(0, 100000), "but 95392 bytes are present", 4608);
+  {
+    std::string b = good;
+    put_u16(b, params.at("POINT:USED").data, 20000);
+    expect_byte_error(b, "claims 20000 markers, more than the 10000",
+                      params.at("POINT:USED").record);
+  }
+  {
+    std::string b = good;
+    put_u16(b, params.at("POINT:USED").data, 60);  // 60 markers: data and labels fall short
+    expect_byte_error(b, "but 142208 bytes are present", 4608);
+  }
+  {
+    std::string b = good;  // a 32-bit end field of 2^31 frames
+    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data + 2, 0x7FFF);
+    expect_byte_error(b, "more than the 10000000 this reader accepts",
+                      params.at("TRIAL:ACTUAL_START_FIELD").record);
+  }
+  {
+    std::string b = good;  // 1000 frames more than stored
+    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data, 3126 + 1000);
+    expect_byte_error(b, "1202 frames x 44 markers", 4608);
+  }
+  {
+    std::string b = good;  // the header alone (no TRIAL fields): last frame before the first
+    const ParamAt& end_field = params.at("TRIAL:ACTUAL_END_FIELD");
+    b[end_field.record + 2] = 'X';  // rename the parameter so the header words count
+    put_u16(b, 8, 100);
+    expect_byte_error(b, "the last frame (100) comes before the first (2925)", 6);
+  }
+  {
+    std::string b = good;  // POINT:LABELS claims 255 x 255 characters
+    const ParamAt& labels = params.at("POINT:LABELS");
+    b[labels.data - 2] = static_cast<char>(255);
+    b[labels.data - 1] = static_cast<char>(255);
+    expect_byte_error(
+        b, "parameter 'LABELS' data (65025 bytes) runs past the end of the parameter section",
+        labels.data);
+  }
+  {
+    std::string b = good;
+    b[params.at("POINT:USED").type] = 3;
+    expect_byte_error(b, "element size 3", params.at("POINT:USED").type);
+  }
+  {
+    std::string b = good;  // a record pointing backwards
+    put_u16(b, params.at("POINT:USED").type - 2, 0xFFF0);
+    expect_byte_error(b, "must point forwards", params.at("POINT:USED").type - 2);
+  }
+  {
+    std::string b = good;
+    b[params.at("POINT:LABELS").record + 7] = 'Z';  // "LABELS" -> "LABELZ"
+    expect_byte_error(b, "no POINT:LABELS parameter", 512);
+  }
+  {
+    std::string b = good;  // 40 labels for 44 markers
+    b[params.at("POINT:LABELS").data - 1] = 40;
+    expect_byte_error(b, "POINT:LABELS names 40 markers but the file has 44",
+                      params.at("POINT:LABELS").record);
+  }
+  {
+    std::string b = good;
+    const ParamAt& units = params.at("POINT:UNITS");
+    b[units.data] = 'f';
+    b[units.data + 1] = 't';
+    expect_byte_error(b, "POINT:UNITS is 'ft' (expected mm, cm, m or in)", units.data);
+  }
+  {
+    std::string b = good;
+    put_f32(b, params.at("POINT:RATE").data, -5.0f);
+    expect_byte_error(b, "the frame rate is -5", params.at("POINT:RATE").record);
+  }
+}
+
+TEST_CASE("C3D: NaN and negative residuals are gaps; short ones interpolated, long ones held") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  std::string b = read_file_bytes(hdm05_c3d_path());
+  const Take reference = parse_c3d(b, "hdm05.c3d");
+  const auto sample = [](int f, int j) {
+    return 9 * 512 + (static_cast<std::size_t>(f) * 44 + static_cast<std::size_t>(j)) * 16;
+  };
+  const int lfhd = 3, strn = 10, lank = 33;
+  put_f32(b, sample(10, lfhd), std::numeric_limits<float>::quiet_NaN());   // 1 frame, NaN x
+  for (int f = 20; f <= 25; ++f) put_f32(b, sample(f, strn) + 12, -1.0f);  // 6 frames
+  for (int f = 50; f <= 80; ++f) put_f32(b, sample(f, lank) + 12, -1.0f);  // 31 frames
+  for (int f = 0; f <= 4; ++f) put_f32(b, sample(f, strn) + 12, -1.0f);    // at the start
+  const Take take = parse_c3d(b, "gaps.c3d");
+  REQUIRE(take.gaps.size() == 4);
+  CHECK(take.gaps[0].joint == strn);
+  CHECK(take.gaps[0].first == 0);
+  CHECK(take.gaps[0].last == 4);
+  CHECK_FALSE(take.gaps[0].filled);
+  CHECK(take.gaps[1].joint == lfhd);
+  CHECK(take.gaps[1].first == 10);
+  CHECK(take.gaps[1].filled);
+  CHECK(take.gaps[2].joint == strn);
+  CHECK(take.gaps[2].first == 20);
+  CHECK(take.gaps[2].last == 25);
+  CHECK(take.gaps[2].filled);
+  CHECK(take.gaps[3].joint == lank);
+  CHECK(take.gaps[3].last == 80);
+  CHECK_FALSE(take.gaps[3].filled);
+
+  const auto pos = [&](const Take& t, int f, int j) { return t.local_at(f, j).translation; };
+  CHECK((pos(take, 10, lfhd) - 0.5 * (pos(reference, 9, lfhd) + pos(reference, 11, lfhd))).norm() <
+        1e-12);
+  const Eigen::Vector3d a = pos(reference, 19, strn), c = pos(reference, 26, strn);
+  CHECK((pos(take, 22, strn) - (a + (3.0 / 7.0) * (c - a))).norm() < 1e-12);
+  CHECK(take.is_present(22, strn));
+  // Long gap: absent, holding the nearest real sample; start gap holds the first real one.
+  CHECK_FALSE(take.is_present(60, lank));
+  CHECK(pos(take, 60, lank) == pos(reference, 49, lank));
+  CHECK(pos(take, 70, lank) == pos(reference, 81, lank));
+  CHECK_FALSE(take.is_present(2, strn));
+  CHECK(pos(take, 2, strn) == pos(reference, 5, strn));
+  CHECK(take.is_present(49, lank));
+  bool nan_note = false;
+  for (const std::string& n : take.notes)
+    nan_note |= n.find("1 marker samples hold NaN") != std::string::npos;
+  CHECK(nan_note);
+}
+
+TEST_CASE("C3D: synthetic int16 storage with analog samples, centimetres and Y_SCREEN") {
+  Synthetic s;
+  s.labels = {"A", "B  ", "C"};
+  s.frames = 5;
+  s.rate = 250.0f;
+  s.scale = 0.25f;
+  s.units = "cm";
+  s.analog_per_frame = 7;
+  s.extra_point_strings = {{"X_SCREEN", "+X"}, {"Y_SCREEN", "+Y"}};
+  s.resize();
+  for (int f = 0; f < s.frames; ++f) {
+    for (int j = 0; j < 3; ++j) s.at(f, j) = Eigen::Vector3d(10.0 * f + j, -20.5 + j, 300.25 * j);
+  }
+  const Take take = parse_c3d(write_c3d(s), "synthetic.c3d");
+  REQUIRE(take.skeleton.joint_count() == 3);
+  CHECK(take.skeleton.joints[1].name == "B");
+  CHECK(take.frame_count == 5);
+  CHECK(take.fps == 250.0);
+  // Y up as declared: lab axes kept; centimetres -> metres.
+  for (int f = 0; f < s.frames; ++f) {
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d expect = s.at(f, j) / 100.0;
+      CHECK((take.local_at(f, j).translation - expect).norm() < 1e-12);
+    }
+  }
+  CHECK(take.skeleton.joints[2].rest_translation.z() == doctest::Approx(6.005));
+
+  s.extra_point_strings = {{"Y_SCREEN", "-Z"}};
+  const Take flipped = parse_c3d(write_c3d(s), "synthetic.c3d");
+  // -Z up: (x, y, z) -> (x, -z, y).
+  const Eigen::Vector3d p = s.at(3, 2) / 100.0;
+  CHECK((flipped.local_at(3, 2).translation - Eigen::Vector3d(p.x(), -p.z(), p.y())).norm() <
+        1e-12);
+}
+
+TEST_CASE("C3D: more than 255 markers continue their labels in POINT:LABELS2") {
+  Synthetic s;
+  for (int k = 0; k < 300; ++k) s.labels.push_back("M" + std::to_string(k));
+  s.frames = 2;
+  s.scale = -1.0f;
+  s.resize();
+  for (int j = 0; j < 300; ++j) s.at(1, j) = Eigen::Vector3d(j, 2 * j, 3 * j);
+  const Take take = parse_c3d(write_c3d(s), "many.c3d");
+  REQUIRE(take.skeleton.joint_count() == 300);
+  CHECK(take.skeleton.joints[254].name == "M254");
+  CHECK(take.skeleton.joints[255].name == "M255");
+  CHECK(take.skeleton.joints[299].name == "M299");
+  // No head/ankle markers and no Y_SCREEN: +Z assumed, (x, y, z) mm -> (x, z, -y) m.
+  CHECK((take.local_at(1, 299).translation - Eigen::Vector3d(0.299, 0.897, -0.598)).norm() < 1e-9);
+  bool assumed = false;
+  for (const std::string& n : take.notes)
+    assumed |= n.find("up axis +Z assumed") != std::string::npos;
+  CHECK(assumed);
+}
+
+TEST_CASE("C3D: the up axis follows the head markers above the ankle markers") {
+  Synthetic s;
+  s.labels = {"Sub:LFHD", "Sub:RFHD", "Sub:LANK", "Sub:RANK"};
+  s.frames = 3;
+  s.scale = -1.0f;
+  s.units = "m";
+  s.resize();
+  struct Case {
+    Eigen::Vector3d up;
+    Eigen::Matrix3d to_y_up;
+    const char* label;
+  };
+  Eigen::Matrix3d plus_x, minus_y;
+  plus_x << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  minus_y << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  for (const Case& c : {Case{{1, 0, 0}, plus_x, "+X"}, Case{{0, -1, 0}, minus_y, "-Y"}}) {
+    for (int f = 0; f < s.frames; ++f) {
+      const Eigen::Vector3d side(c.up.y() != 0 ? 0.1 : 0.0, 0.0, 0.1);
+      s.at(f, 0) = 1.7 * c.up + side;
+      s.at(f, 1) = 1.7 * c.up - side;
+      s.at(f, 2) = 0.1 * c.up + side + Eigen::Vector3d(0, 0, 0.05 * f);
+      s.at(f, 3) = 0.1 * c.up - side;
+    }
+    const Take take = parse_c3d(write_c3d(s), "axis.c3d");
+    CAPTURE(c.label);
+    for (int f = 0; f < s.frames; ++f) {
+      for (int j = 0; j < 4; ++j) {
+        CHECK((take.local_at(f, j).translation - c.to_y_up * s.at(f, j)).norm() < 1e-6);
+      }
+    }
+    CHECK(take.local_at(0, 0).translation.y() == doctest::Approx(1.7));
+    bool told = false;
+    for (const std::string& n : take.notes) {
+      told |= n.find(std::string("up axis ") + c.label + " from the head markers sitting 1.60 m") !=
+              std::string::npos;
+    }
+    CHECK(told);
+  }
+}
+
+TEST_CASE("C3D: gap rules on a synthetic marker track") {
+  Synthetic s;
+  s.labels = {"P", "Q"};
+  s.frames = 60;
+  s.scale = 0.1f;
+  s.resize();
+  for (int f = 0; f < s.frames; ++f) {
+    s.at(f, 0) = Eigen::Vector3d(10.0 * f, 0, 0);
+    s.at(f, 1) = Eigen::Vector3d(0, 0, 5.0 * f);
+  }
+  s.set_missing(0, 0, 2);    // touches the start: held, not filled
+  s.set_missing(0, 10, 21);  // 12 frames: filled
+  s.set_missing(0, 30, 42);  // 13 frames: held
+  s.set_missing(0, 55, 59);  // touches the end: held
+  s.set_missing(1, 0, 59);   // never seen
+  const Take take = parse_c3d(write_c3d(s), "gaps.c3d");
+  REQUIRE(take.gaps.size() == 5);
+  const auto find_gap = [&](int joint, int first) {
+    for (const Gap& g : take.gaps) {
+      if (g.joint == joint && g.first == first) return g;
+    }
+    FAIL("no gap");
+    return Gap{};
+  };
+  CHECK_FALSE(find_gap(0, 0).filled);
+  CHECK(find_gap(0, 10).filled);
+  CHECK(find_gap(0, 10).last == 21);
+  CHECK_FALSE(find_gap(0, 30).filled);
+  CHECK(find_gap(0, 30).last == 42);
+  CHECK_FALSE(find_gap(0, 55).filled);
+  CHECK_FALSE(find_gap(1, 0).filled);
+  CHECK(find_gap(1, 0).last == 59);
+  // Z-up assumed: x stays x. Marker P moves 10 mm per frame = 0.01 m.
+  const auto x = [&](int f) { return take.local_at(f, 0).translation.x(); };
+  CHECK(x(15) == doctest::Approx(0.15));  // interpolated along the straight track
+  CHECK(take.is_present(15, 0));
+  CHECK(x(1) == doctest::Approx(0.03));   // start gap holds frame 3
+  CHECK(x(33) == doctest::Approx(0.29));  // long gap: nearest is frame 29
+  CHECK(x(40) == doctest::Approx(0.43));  // ... or frame 43
+  CHECK_FALSE(take.is_present(33, 0));
+  CHECK(x(58) == doctest::Approx(0.54));
+  CHECK_FALSE(take.is_present(20, 1));
+  CHECK(take.local_at(20, 1).translation == Eigen::Vector3d::Zero());
+}
+
+TEST_CASE("C3D: committed synthetic fixtures match the writer and read in all three byte orders") {
+  Synthetic s;
+  s.labels = {"Sub:LFHD", "Sub:RFHD", "Sub:STRN", "Sub:LANK", "Sub:RANK"};
+  s.frames = 40;
+  s.rate = 60.0f;
+  s.scale = 0.1f;
+  s.analog_per_frame = 3;
+  s.resize();
+  for (int f = 0; f < s.frames; ++f) {
+    const double t = f / 60.0;
+    s.at(f, 0) = Eigen::Vector3d(100 + 50 * t, 80, 1750);
+    s.at(f, 1) = Eigen::Vector3d(100 + 50 * t, -80, 1750);
+    s.at(f, 2) = Eigen::Vector3d(150 + 50 * t, 0, 1350);
+    s.at(f, 3) = Eigen::Vector3d(100 + 50 * t, 100, 90);
+    s.at(f, 4) = Eigen::Vector3d(100, -100, 90 + 200 * std::sin(t * 6.0));
+  }
+  s.set_missing(2, 5, 9);
+  s.set_missing(4, 20, 39);
+  const std::string intel = write_c3d(s);
+  Synthetic f = s;
+  f.scale = -0.1f;
+  const std::map<std::string, std::string> expected = {
+      {"synthetic_intel_int16.c3d", intel},
+      {"synthetic_dec_int16.c3d", convert(intel, Target::kDec)},
+      {"synthetic_mips_float.c3d", convert(write_c3d(f), Target::kMips)}};
+  const bool write = std::getenv("LABANSEG_WRITE_FIXTURES") != nullptr;
+  for (const auto& entry : expected) {
+    const std::string& name = entry.first;  // not a structured binding: CAPTURE uses a lambda
+    const std::string& bytes = entry.second;
+    const std::string path = test::source_path("tests/fixtures/c3d/" + name);
+    if (write) std::ofstream(path, std::ios::binary) << bytes;
+    CAPTURE(name);
+    CHECK(read_file_bytes(path) == bytes);  // LABANSEG_WRITE_FIXTURES=1 regenerates them
+    const Take take = load_c3d(path);
+    REQUIRE(take.skeleton.joint_count() == 5);
+    CHECK(take.frame_count == 40);
+    CHECK(take.fps == 60.0);
+    REQUIRE(take.gaps.size() == 2);
+    CHECK(take.gaps[0].filled);
+    CHECK_FALSE(take.gaps[1].filled);
+    // Z-up detected from the head markers; STRN at (150 + 50 t, 0, 1350) mm.
+    const Eigen::Vector3d strn = take.local_at(30, 2).translation;
+    CHECK(strn.x() == doctest::Approx(0.15 + 0.05 * 0.5).epsilon(1e-4));
+    CHECK(strn.y() == doctest::Approx(1.35).epsilon(1e-4));
+    CHECK(strn.z() == doctest::Approx(0.0).epsilon(1e-4));
+  }
+}
