@@ -24,21 +24,13 @@ class KcsMethod final : public PerLimbMethod {
 
  protected:
   std::vector<ParamSpec> limb_params() const override {
-    ParamSpec cap{
-        "max_length_s",
-        10.0,
-        1.0,
-        60.0,
-        1.0,
-        "s",
-        "no end within this of the start: the start moves one frame on (300 frames at 30 Hz)"};
-    cap.tuned = false;
     return {
         {"min_swing", 0.5, 0.02, 5.0, 0.25, "body units",
          "a local maximum ends a segment only when the centroid is this far from the start"},
         {"window_s", 0.2, 0.0, 1.0, 0.1, "s",
          "a local maximum must be the largest distance within this much time either side"},
-        cap,
+        max_length_cap(
+            "no end within this of the start: the start moves one frame on (300 frames at 30 Hz)"),
     };
   }
 

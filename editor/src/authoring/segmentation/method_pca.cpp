@@ -77,15 +77,6 @@ class PcaMethod final : public PerLimbMethod {
 
  protected:
   std::vector<ParamSpec> limb_params() const override {
-    ParamSpec cap{
-        "max_length_s",
-        10.0,
-        1.0,
-        60.0,
-        1.0,
-        "s",
-        "no cut within this of the start: the start moves one frame on (300 frames at 30 Hz)"};
-    cap.tuned = false;
     return {
         {"k_sigma", 3.0, 0.25, 10.0, 0.5, "standard deviations",
          "cut when the error derivative exceeds the mean of the earlier ones by this many "
@@ -96,7 +87,8 @@ class PcaMethod final : public PerLimbMethod {
          "frames that fix the subspace dimension (Barbic: 240 at 120 Hz)"},
         {"lag_s", 0.5, 0.1, 2.0, 0.1, "s",
          "error derivative lag: d_i = e_i - e_(i-lag) (Barbic: 60 at 120 Hz)"},
-        cap,
+        max_length_cap(
+            "no cut within this of the start: the start moves one frame on (300 frames at 30 Hz)"),
     };
   }
 

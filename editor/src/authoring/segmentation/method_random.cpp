@@ -36,20 +36,12 @@ class RandomMethod final : public PerLimbMethod {
                      "s",
                      "standard deviation of the Gaussian smoothing the speed"};
     smooth.tuned = false;
-    ParamSpec cap{"max_length_s",
-                  10.0,
-                  1.0,
-                  60.0,
-                  1.0,
-                  "s",
-                  "longer gaps between chosen minima give no segment"};
-    cap.tuned = false;
     return {
         {"keep_fraction", 0.3, 0.02, 1.0, 0.1, "fraction",
          "chance that a speed minimum is chosen as a boundary"},
         seed,
         smooth,
-        cap,
+        max_length_cap("longer gaps between chosen minima give no segment"),
     };
   }
 

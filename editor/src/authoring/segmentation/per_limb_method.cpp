@@ -10,6 +10,12 @@ const BodyTracks& require_tracks(const SegmentationInput& input, const std::stri
   return *input.tracks;
 }
 
+ParamSpec max_length_cap(const char* help) {
+  ParamSpec cap{"max_length_s", 10.0, 1.0, 60.0, 1.0, "s", help};
+  cap.tuned = false;
+  return cap;
+}
+
 double param(const MethodParams& params, const std::string& name) {
   const auto it = params.find(name);
   if (it == params.end()) throw InputError("missing method parameter " + name);

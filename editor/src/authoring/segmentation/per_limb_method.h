@@ -46,6 +46,10 @@ class PerLimbMethod : public SegmentationMethod {
                                      const MethodParams& params) const;
 };
 
+// The in-line baselines' length cap (paper 5.1: 300 frames at 30 Hz): `max_length_s`, 10 s by
+// default, 1-60 s in 1 s steps, never tuned. `help` says what the cap does in the method.
+ParamSpec max_length_cap(const char* help);
+
 // The tracks of `input`; throws InputError when there are none.
 const BodyTracks& require_tracks(const SegmentationInput& input, const std::string& method);
 // params.at(name) with an InputError naming the method when the parameter is missing.
