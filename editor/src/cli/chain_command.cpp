@@ -2,8 +2,6 @@
 //  [--min-hold S] [--max-hold S] [--no-resample]`: one long take from isolated clips of one
 // skeleton, each clip's span written as truth (clip_chain.h has the layout).
 #include <cstdio>
-#include <filesystem>
-#include <system_error>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -13,19 +11,6 @@
 #include "labanseg/authoring/io/truth_csv.h"
 
 namespace labanseg::cli {
-namespace {
-
-void make_parent_folder(const std::string& path) {
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (folder.empty()) return;
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec)
-    throw InputError::in_file(path,
-                              "cannot create folder '" + folder.string() + "': " + ec.message());
-}
-
-}  // namespace
 
 int run_chain(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--no-resample", "--quiet"});
@@ -36,11 +21,9 @@ int run_chain(int argc, char** argv) {
   const std::string truth = args.value("--truth");
   if (out.empty() || truth.empty())
     throw UsageError{"--out TAKE.bvh and --truth FILE.csv are required"};
-  const long long seed = args.integer("--seed", 1);
-  if (seed < 0) throw UsageError{"--seed must be a whole number >= 0"};
 
   ClipChainOptions options;
-  options.seed = static_cast<std::uint64_t>(seed);
+  options.seed = args.seed("--seed", 1);
   options.transition_s = args.number("--transition", options.transition_s);
   options.min_hold_s = args.number("--min-hold", options.min_hold_s);
   options.max_hold_s = args.number("--max-hold", options.max_hold_s);
@@ -56,9 +39,9 @@ int run_chain(int argc, char** argv) {
   write_bvh(chain.take, out);
   write_truth_csv(truth, chain.truth());
 
-  std::printf("wrote %s (%d frames at %g fps, %.2f s) and %s (%zu spans), seed %lld\n", out.c_str(),
+  std::printf("wrote %s (%d frames at %g fps, %.2f s) and %s (%zu spans), seed %llu\n", out.c_str(),
               chain.take.frame_count, chain.take.fps, chain.take.duration_s(), truth.c_str(),
-              chain.clips.size(), seed);
+              chain.clips.size(), static_cast<unsigned long long>(options.seed));
   if (!args.flag("--quiet")) {
     std::printf("transitions %d frames; holds", chain.transition_frames);
     for (int h : chain.hold_frames) std::printf(" %d", h);

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+#include "labanseg/authoring/io/input_error.h"
 
 namespace labanseg::cli {
 
@@ -42,6 +46,12 @@ long long Args::integer(const std::string& name, long long fallback) const {
   return v;
 }
 
+std::uint64_t Args::seed(const std::string& name, std::uint64_t fallback) const {
+  const long long v = integer(name, static_cast<long long>(fallback));
+  if (v < 0) throw UsageError{name + " must be a whole number >= 0"};
+  return static_cast<std::uint64_t>(v);
+}
+
 double Args::number(const std::string& name, double fallback) const {
   const auto it = values_.find(name);
   if (it == values_.end()) return fallback;
@@ -64,6 +74,16 @@ void Args::allow_only(const std::vector<std::string>& known) const {
       throw UsageError{"unknown option " + f};
     }
   }
+}
+
+void make_parent_folder(const std::string& path) {
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec)
+    throw InputError::in_file(path,
+                              "cannot create folder '" + folder.string() + "': " + ec.message());
 }
 
 }  // namespace labanseg::cli

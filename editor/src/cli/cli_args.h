@@ -1,6 +1,7 @@
-// Minimal command-line parsing shared by every `labanseg` command.
+// Command-line parsing, and the output folders, shared by every `labanseg` command.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ class Args {
   // Integer/double values; throw UsageError when present but not a number.
   long long integer(const std::string& name, long long fallback) const;
   double number(const std::string& name, double fallback) const;
+  // A random seed: a whole number >= 0 (UsageError otherwise), `fallback` when absent.
+  std::uint64_t seed(const std::string& name, std::uint64_t fallback) const;
   // Throws UsageError for any option not in `known` (so typos are not ignored).
   void allow_only(const std::vector<std::string>& known) const;
 
@@ -33,5 +36,9 @@ class Args {
   std::map<std::string, std::string> values_;
   std::vector<std::string> flags_seen_;
 };
+
+// Creates the folder that will hold the output file `path` (nothing when it is the current
+// folder); InputError naming `path` when it cannot.
+void make_parent_folder(const std::string& path);
 
 }  // namespace labanseg::cli

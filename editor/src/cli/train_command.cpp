@@ -79,8 +79,7 @@ int run_train(int argc, char** argv) {
   EffortTrainOptions options;
   options.restarts = static_cast<int>(args.integer("--restarts", options.restarts));
   options.max_shift = static_cast<int>(args.integer("--max-shift", options.max_shift));
-  options.seed =
-      static_cast<std::uint64_t>(args.integer("--seed", static_cast<long long>(options.seed)));
+  options.seed = args.seed("--seed", options.seed);
   options.threads = static_cast<int>(args.integer("--threads", options.threads));
   options.per_group_standardization = !args.flag("--no-standardize");
   options.pca = args.flag("--pca");
