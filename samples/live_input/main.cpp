@@ -28,7 +28,7 @@
 #include "labanseg/authoring/effort/synthetic_effort_model.h"
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
-#include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/io/take_stream_skeleton.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 using namespace labanseg;
@@ -108,16 +108,11 @@ int run(const Args& args) {
   }
 
   // Built once per skeleton: joint names -> roles, the input's rate.
-  const RoleMap roles = take_roles(take);
-  std::vector<std::string_view> names;
-  for (const Joint& j : take.skeleton.joints) names.push_back(j.name);
-  StreamSkeleton skeleton;
-  skeleton.joint_names = Span<const std::string_view>(names.data(), names.size());
-  skeleton.roles = &roles;
-  skeleton.native_fps = take.fps;
+  const TakeStreamSkeleton skeleton(take);
   StreamSegmenter segmenter;
   std::string message;
-  const Status created = StreamSegmenter::create(model, skeleton, StreamOptions{}, segmenter, &message);
+  const Status created =
+      StreamSegmenter::create(model, skeleton.skeleton(), StreamOptions{}, segmenter, &message);
   if (created != Status::kOk) throw InputError(args.take + ": " + message);
   // One context per character, owned by the game.
   StreamContext character;

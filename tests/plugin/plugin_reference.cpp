@@ -28,6 +28,7 @@
 #include "labanseg/authoring/io/body_tracks.h"
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/io/take_stream_skeleton.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
@@ -111,15 +112,10 @@ int run(int argc, char** argv) {
 
   const RoleMap roles = take_roles(take);
   {  // the C++ runtime's events
-    std::vector<std::string_view> names;
-    for (const Joint& j : take.skeleton.joints) names.push_back(j.name);
-    StreamSkeleton skeleton;
-    skeleton.joint_names = Span<const std::string_view>(names.data(), names.size());
-    skeleton.roles = &roles;
-    skeleton.native_fps = take.fps;
+    const TakeStreamSkeleton skeleton(take, roles);
     StreamSegmenter segmenter;
     std::string message;
-    if (StreamSegmenter::create(model, skeleton, StreamOptions{}, segmenter, &message) !=
+    if (StreamSegmenter::create(model, skeleton.skeleton(), StreamOptions{}, segmenter, &message) !=
         Status::kOk) {
       throw std::runtime_error(message);
     }

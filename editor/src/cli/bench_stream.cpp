@@ -11,7 +11,7 @@
 #include "bench_cases.h"
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
-#include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/io/take_stream_skeleton.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 namespace labanseg::cli {
@@ -27,16 +27,10 @@ struct PushTimes {
 
 // Streams the take once through a fresh context, timing every push + poll.
 PushTimes time_take(const EffortModel& model, const Take& take) {
-  const RoleMap roles = take_roles(take);
-  std::vector<std::string_view> names;
-  for (const Joint& j : take.skeleton.joints) names.push_back(j.name);
-  StreamSkeleton skeleton;
-  skeleton.joint_names = Span<const std::string_view>(names.data(), names.size());
-  skeleton.roles = &roles;
-  skeleton.native_fps = take.fps;
+  const TakeStreamSkeleton skeleton(take);
   StreamSegmenter seg;
   std::string message;
-  if (StreamSegmenter::create(model, skeleton, {}, seg, &message) != Status::kOk) throw InputError(message);
+  if (StreamSegmenter::create(model, skeleton.skeleton(), {}, seg, &message) != Status::kOk) throw InputError(message);
   StreamContext ctx;
   if (seg.make_context(ctx) != Status::kOk) throw InputError("stream bench: cannot make a context");
   const WorldTracks world = forward_kinematics(take);

@@ -25,6 +25,7 @@
 #include "labanseg/authoring/io/body_tracks.h"
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/io/take_stream_skeleton.h"
 #include "labanseg/authoring/segmentation/limb_signals.h"
 #include "labanseg/authoring/segmentation/lma_segmenter.h"
 #include "labanseg/authoring/segmentation/segment_matching.h"
@@ -98,15 +99,10 @@ EffortModel random_model(const std::vector<LimbFrame>& track, EffortStandardizat
 // Streams every native frame of the take (forward kinematics, as a game would hand them over).
 std::vector<SegmentEvent> stream_take(const Take& take, const RoleMap& roles, const EffortModel& model,
                                       const StreamOptions& options, StreamStats* stats_out = nullptr) {
-  std::vector<std::string_view> names;
-  for (const Joint& j : take.skeleton.joints) names.push_back(j.name);
-  StreamSkeleton skeleton;
-  skeleton.joint_names = Span<const std::string_view>(names.data(), names.size());
-  skeleton.roles = &roles;
-  skeleton.native_fps = take.fps;
+  const TakeStreamSkeleton skeleton(take, roles);
   StreamSegmenter seg;
   std::string message;
-  REQUIRE_MESSAGE(StreamSegmenter::create(model, skeleton, options, seg, &message) == Status::kOk, message);
+  REQUIRE_MESSAGE(StreamSegmenter::create(model, skeleton.skeleton(), options, seg, &message) == Status::kOk, message);
   StreamContext ctx;
   REQUIRE(seg.make_context(ctx) == Status::kOk);
   const WorldTracks world = forward_kinematics(take);
