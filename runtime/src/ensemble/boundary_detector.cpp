@@ -34,46 +34,6 @@ void start_end_scores(const SegmentBand& band, Span<float> start_score, Span<flo
   }
 }
 
-int gaussian_radius(float sigma_frames) {
-  return sigma_frames > 0.f ? static_cast<int>(std::ceil(3.f * sigma_frames)) : 0;
-}
-
-void gaussian_kernel(float sigma_frames, Span<float> kernel) {
-  const int radius = gaussian_radius(sigma_frames);
-  if (kernel.size() != static_cast<std::size_t>(2 * radius + 1)) return;
-  if (radius == 0) {
-    kernel[0] = 1.f;
-    return;
-  }
-  for (int k = -radius; k <= radius; ++k) {
-    kernel[static_cast<std::size_t>(k + radius)] =
-        std::exp(-0.5f * static_cast<float>(k * k) / (sigma_frames * sigma_frames));
-  }
-}
-
-float gaussian_smooth_at(Span<const float> in, std::size_t i, Span<const float> kernel) {
-  if (i >= in.size() || std::isnan(in[i])) return i < in.size() ? in[i] : std::nanf("");
-  const int radius = static_cast<int>(kernel.size() / 2);
-  const std::size_t n = in.size();
-  double sum = 0.0, weight = 0.0;
-  for (int k = -radius; k <= radius; ++k) {
-    const long long j = static_cast<long long>(i) + k;
-    if (j < 0 || j >= static_cast<long long>(n) || std::isnan(in[static_cast<std::size_t>(j)])) continue;
-    const float w = kernel[static_cast<std::size_t>(k + radius)];
-    sum += static_cast<double>(w) * in[static_cast<std::size_t>(j)];
-    weight += w;
-  }
-  return static_cast<float>(sum / weight);
-}
-
-void gaussian_smooth(Span<const float> in, float sigma_frames, Span<float> out) {
-  const std::size_t n = std::min(in.size(), out.size());
-  std::vector<float> kernel(static_cast<std::size_t>(2 * gaussian_radius(sigma_frames) + 1));
-  gaussian_kernel(sigma_frames, Span<float>(kernel));
-  const Span<const float> input = in.subspan(0, n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = gaussian_smooth_at(input, i, Span<const float>(kernel));
-}
-
 int MinimaTracker::push(int index, float value) {
   // 1. The waiting candidate meets its right neighbour (a plateau keeps it waiting).
   if (has_candidate_ && value != candidate_value_) {

@@ -7,8 +7,8 @@
 // [SECTION] End scores, end minima and pairing
 // [SECTION] push / finish
 //
-// The offline reference is analyse_limb_lma() with limb_signals.h's distal_speed(),
-// gaussian_smooth() and local_minima(); every step below computes the same numbers in the same
+// The offline reference is analyse_limb_lma() with limb_signals.h's distal_speed() and
+// local_minima(), which smooth and find minima with the same smoothing.h; every step below computes the same numbers in the same
 // order, one frame at a time (tests/authoring/segmentation/stream_vs_offline_test.cpp compares them).
 #include <algorithm>
 #include <cmath>
@@ -34,19 +34,12 @@ void set_raw_speed(StreamLimbState& limb, long long i, long long a, long long b)
   limb.samples[i].raw_speed = std::isfinite(v) ? v : 0.0;
 }
 
-// Smoothed speed of frame i over the raw speeds of frames [0, known) (limb_signals.h's
-// gaussian_smooth: kernel cut at 3 sigma, renormalised where frames are missing).
+// Smoothed speed of frame i over the raw speeds of frames [0, known) (smoothing.h, as
+// distal_speed() offline: kernel cut at 3 sigma, renormalised where frames are missing).
 void set_smooth_speed(const StreamDefinition& def, StreamLimbState& limb, long long i, long long known) {
-  const int r = def.speed_radius;
-  double sum = 0.0, weight = 0.0;
-  for (int k = -r; k <= r; ++k) {
-    const long long j = i + k;
-    if (j < 0 || j >= known) continue;
-    const double w = def.speed_kernel[static_cast<std::size_t>(k + r)];
-    sum += w * limb.samples[j].raw_speed;
-    weight += w;
-  }
-  limb.samples[i].smooth_speed = sum / weight;
+  limb.samples[i].smooth_speed = gaussian_smooth_at<double>(
+      [&limb](long long j) { return limb.samples[j].raw_speed; }, i, known,
+      Span<const double>(def.speed_kernel));
 }
 
 void add_boundary(StreamLimbState& limb, int frame) {
@@ -57,29 +50,19 @@ void add_boundary(StreamLimbState& limb, int frame) {
   if (limb.next_to_smooth < limb.boundaries.first()) limb.next_to_smooth = limb.boundaries.first();
 }
 
-// local_minima() fed the smoothed speed of frame i: frame p is a minimum when it is lower than
-// frame p - 1 and the first later frame with another value is higher. A minimum below the
-// threshold becomes a boundary.
+// local_minima() fed the smoothed speed of frame i (smoothing.h's LocalMinimaTracker). A minimum
+// below the threshold becomes a boundary.
 void speed_minima_step(const StreamDefinition& def, StreamLimbState& limb, long long i) {
-  const double v = limb.samples[i].smooth_speed;
-  if (limb.has_speed_candidate) {
-    const double c = limb.samples[limb.speed_candidate].smooth_speed;
-    if (v != c) {
-      limb.has_speed_candidate = false;
-      if (v > c && c < def.options.pruned_speed_threshold) {
-        add_boundary(limb, static_cast<int>(limb.speed_candidate));
-      }
-    }
-  }
-  if (i >= 1 && v < limb.samples[i - 1].smooth_speed) {
-    limb.has_speed_candidate = true;
-    limb.speed_candidate = i;
+  const long long minimum = limb.speed_minima.push(i, limb.samples[i].smooth_speed);
+  if (minimum >= 0 && limb.samples[minimum].smooth_speed < def.options.pruned_speed_threshold) {
+    add_boundary(limb, static_cast<int>(minimum));
   }
 }
 
 // Frames whose candidacy and candidates are all decided: [0, decided_frontier()].
 long long decided_frontier(const StreamDefinition& def, const StreamLimbState& limb) {
-  const long long speed = limb.has_speed_candidate ? limb.speed_candidate - 1 : limb.smooth_count - 1;
+  const long long speed =
+      limb.speed_minima.has_candidate() ? limb.speed_minima.candidate() - 1 : limb.smooth_count - 1;
   const long long features = limb.frame_count - 1 - def.feature_lag;
   return std::min(speed, features);
 }
@@ -105,7 +88,7 @@ float start_score(const Boundary& b) {
   return b.start_count > 0 ? static_cast<float>(b.start_sum / b.start_count) : std::nanf("");
 }
 
-// Smoothed end score of boundary `position`: boundary_detector's gaussian_smooth_at over the
+// Smoothed end score of boundary `position`: smoothing.h's gaussian_smooth_at over the
 // raw end scores of the boundaries within the radius (frames >= `frames`, which the stream does
 // not have, are absent as past a take's end).
 float smoothed_end(StreamContextState& ctx, const StreamLimbState& limb, long long position) {
@@ -288,8 +271,7 @@ void advance_ends(StreamContextState& ctx, StreamLimbState& limb, long long fron
 void limb_clear(StreamLimbState& limb, const StreamDefinition& def) {
   limb.samples.clear();
   limb.frame_count = limb.raw_count = limb.smooth_count = 0;
-  limb.has_speed_candidate = false;
-  limb.speed_candidate = 0;
+  limb.speed_minima = LocalMinimaTracker();
   limb.boundaries.clear();
   limb.next_to_evaluate = limb.next_to_smooth = 0;
   limb.end_tracker = MinimaTracker(def.options.boundaries.rise_threshold);
@@ -341,7 +323,7 @@ void limb_finish(StreamContextState& ctx, StreamLimbState& limb) {
   }
   // A candidate still waiting at the last frame is no minimum (local_minima()); the last frame
   // is a boundary (a motion may end there).
-  limb.has_speed_candidate = false;
+  limb.speed_minima = LocalMinimaTracker();
   if (n >= 1) add_boundary(limb, static_cast<int>(n - 1));
   evaluate_ready_boundaries(ctx, limb, true);
   advance_ends(ctx, limb, n - 1, true);

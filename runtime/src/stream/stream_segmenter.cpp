@@ -129,17 +129,14 @@ Status StreamSegmenter::create(const EffortModel& model, const StreamSkeleton& s
       (options.standardization == StreamStandardization::kModelDefault &&
        model.standardization() == EffortStandardization::kPerGroup);
 
-  // Speed smoothing exactly as limb_signals.h's gaussian_smooth(speed, sigma_s * fps).
+  // Speed smoothing as limb_signals.h's distal_speed(frames, fps, sigma_s) does it (smoothing.h).
   const double speed_sigma = options.speed_sigma_s * kClassifierFps;
-  def->speed_radius = speed_sigma > 0.0 ? static_cast<int>(std::ceil(3.0 * speed_sigma)) : 0;
-  def->speed_kernel.resize(static_cast<std::size_t>(2 * def->speed_radius + 1), 1.0);
-  for (int k = -def->speed_radius; k <= def->speed_radius && speed_sigma > 0.0; ++k) {
-    def->speed_kernel[static_cast<std::size_t>(k + def->speed_radius)] =
-        std::exp(-0.5 * k * k / (speed_sigma * speed_sigma));
-  }
+  def->speed_radius = gaussian_radius(speed_sigma);
+  def->speed_kernel.resize(static_cast<std::size_t>(2 * def->speed_radius + 1));
+  gaussian_kernel<double>(speed_sigma, Span<double>(def->speed_kernel));
   def->score_radius = gaussian_radius(options.boundaries.sigma_frames);
   def->score_kernel.resize(static_cast<std::size_t>(2 * def->score_radius + 1));
-  gaussian_kernel(options.boundaries.sigma_frames, Span<float>(def->score_kernel));
+  gaussian_kernel<float>(options.boundaries.sigma_frames, Span<float>(def->score_kernel));
   def->feature_lag = def->max_shift + 2;
 
   // Capacities. A frame's boundary status is decided speed_lag frames after it; the feature

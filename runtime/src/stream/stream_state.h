@@ -12,6 +12,7 @@
 #include "labanseg/runtime/limb.h"
 #include "labanseg/runtime/pose_resampler.h"
 #include "labanseg/runtime/segment_event.h"
+#include "labanseg/runtime/smoothing.h"
 #include "labanseg/runtime/stream_segmenter.h"
 
 namespace labanseg {
@@ -114,9 +115,9 @@ struct StreamDefinition {
   bool running_standardizer = false;
 
   int speed_radius = 0;               // Rs, frames
-  std::vector<double> speed_kernel;   // 2 Rs + 1 (limb_signals' gaussian_smooth weights)
+  std::vector<double> speed_kernel;   // 2 Rs + 1 (smoothing.h's gaussian_kernel, double)
   int score_radius = 0;               // R, frames
-  std::vector<float> score_kernel;    // 2 R + 1 (boundary_detector's gaussian_kernel)
+  std::vector<float> score_kernel;    // 2 R + 1 (smoothing.h's gaussian_kernel, float)
   int feature_lag = 0;                // s + 2: frames after a candidate's end its features need
 
   // Capacities (elements).
@@ -139,10 +140,8 @@ struct StreamLimbState {
   long long frame_count = 0;   // frames pushed in this stream
   long long raw_count = 0;     // raw speeds known (frames 0 .. raw_count - 1)
   long long smooth_count = 0;  // smoothed speeds known
-  // local_minima() of the smoothed speed, one sample at a time: a sample lower than its left
-  // neighbour waiting for the next different value.
-  bool has_speed_candidate = false;
-  long long speed_candidate = 0;
+  // local_minima() of the smoothed speed, one sample at a time (smoothing.h).
+  LocalMinimaTracker speed_minima;
   stream_detail::Window<stream_detail::Boundary> boundaries;  // ascending frames
   long long next_to_evaluate = 0;  // boundary position
   long long next_to_smooth = 0;    // boundary position whose smoothed end score comes next

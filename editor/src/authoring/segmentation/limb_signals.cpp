@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "labanseg/authoring/io/input_error.h"
+#include "labanseg/runtime/smoothing.h"
 
 namespace labanseg {
 
@@ -46,30 +47,6 @@ std::vector<LimbFrame> limb_frames(const BodyTracks& tracks, Limb limb) {
   return out;
 }
 
-std::vector<double> gaussian_smooth(const std::vector<double>& signal, double sigma_frames) {
-  if (!(sigma_frames > 0.0) || signal.size() < 2) return signal;
-  const int radius = static_cast<int>(std::ceil(3.0 * sigma_frames));
-  std::vector<double> kernel(static_cast<std::size_t>(2 * radius + 1));
-  for (int k = -radius; k <= radius; ++k) {
-    kernel[static_cast<std::size_t>(k + radius)] =
-        std::exp(-0.5 * k * k / (sigma_frames * sigma_frames));
-  }
-  const int n = static_cast<int>(signal.size());
-  std::vector<double> out(signal.size());
-  for (int i = 0; i < n; ++i) {
-    double sum = 0.0, weight = 0.0;
-    for (int k = -radius; k <= radius; ++k) {
-      const int j = i + k;
-      if (j < 0 || j >= n) continue;
-      const double w = kernel[static_cast<std::size_t>(k + radius)];
-      sum += w * signal[static_cast<std::size_t>(j)];
-      weight += w;
-    }
-    out[static_cast<std::size_t>(i)] = sum / weight;
-  }
-  return out;
-}
-
 std::vector<double> distal_speed(const std::vector<LimbFrame>& frames, double fps, double sigma_s) {
   const std::size_t n = frames.size();
   std::vector<double> speed(n, 0.0);
@@ -81,25 +58,13 @@ std::vector<double> distal_speed(const std::vector<LimbFrame>& frames, double fp
     const double v = static_cast<double>(length(frames[b].distal - frames[a].distal)) / dt;
     speed[i] = std::isfinite(v) ? v : 0.0;
   }
-  return gaussian_smooth(speed, sigma_s * fps);
+  std::vector<double> smooth(n);
+  gaussian_smooth<double>(Span<const double>(speed), sigma_s * fps, Span<double>(smooth));
+  return smooth;
 }
 
 std::vector<int> local_minima(const std::vector<double>& signal) {
-  std::vector<int> minima;
-  const int n = static_cast<int>(signal.size());
-  int i = 1;
-  while (i < n - 1) {
-    const double v = signal[static_cast<std::size_t>(i)];
-    if (!(v < signal[static_cast<std::size_t>(i - 1)])) {
-      ++i;
-      continue;
-    }
-    int j = i;  // end of a flat run starting at i
-    while (j + 1 < n && signal[static_cast<std::size_t>(j + 1)] == v) ++j;
-    if (j + 1 < n && signal[static_cast<std::size_t>(j + 1)] > v) minima.push_back(i);
-    i = j + 1;
-  }
-  return minima;
+  return local_minima(Span<const double>(signal));
 }
 
 }  // namespace labanseg

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "labanseg/runtime/segment_band.h"
+#include "labanseg/runtime/smoothing.h"
 #include "labanseg/runtime/span.h"
 
 namespace labanseg {
@@ -28,19 +29,9 @@ struct FrameSpan {
 // Row and column means over the evaluated (non-NaN) segments; NaN where none was evaluated.
 void start_end_scores(const SegmentBand& band, Span<float> start_score, Span<float> end_score);
 
-// Gaussian smoothing that skips NaN samples (normalised convolution); NaN stays NaN.
-// sigma <= 0 copies. Kernel radius 3 sigma.
-void gaussian_smooth(Span<const float> in, float sigma_frames, Span<float> out);
-
-// The pieces of gaussian_smooth, for callers that smooth one sample at a time without
-// allocating (the stream segmenter): the kernel radius ceil(3 sigma) in frames (0 for
-// sigma <= 0), the 2 radius + 1 unnormalised weights exp(-k^2 / 2 sigma^2) for k = -radius ..
-// radius (the single weight 1 for sigma <= 0), and sample i of the smoothed signal: the
-// weighted mean of the non-NaN samples of `in` within the radius (samples outside `in` are
-// absent), NaN when in[i] is NaN.
-int gaussian_radius(float sigma_frames);
-void gaussian_kernel(float sigma_frames, Span<float> kernel);
-float gaussian_smooth_at(Span<const float> in, std::size_t i, Span<const float> kernel);
+// The start/end scores are smoothed with smoothing.h's gaussian_smooth (float; NaN samples of a
+// pruned search are skipped), the stream segmenter smooths them one sample at a time with its
+// gaussian_kernel and gaussian_smooth_at.
 
 // Local minima of `score` (NaN samples are skipped, so sparse scores from a pruned search
 // work), keeping only those after which the score rises by more than `rise_threshold`.

@@ -22,16 +22,15 @@ std::vector<Limb> selected_limbs(const BodyTracks& tracks, double limbs_param,
 // leading invalid ones), so a gap reads as stillness rather than as a jump.
 std::vector<LimbFrame> limb_frames(const BodyTracks& tracks, Limb limb);
 
-// Gaussian smoothing with a standard deviation of `sigma_frames` (kernel cut at 3 sigma,
-// renormalised at the ends). sigma_frames <= 0 returns the input unchanged.
-std::vector<double> gaussian_smooth(const std::vector<double>& signal, double sigma_frames);
-
 // Speed of the limb's distal joint (wrist or ankle) in body units per second: central
-// differences (one-sided at the ends) at `fps`, then gaussian_smooth with sigma_s * fps.
+// differences (one-sided at the ends) at `fps`, then the runtime's gaussian_smooth (smoothing.h:
+// kernel cut at 3 sigma, renormalised at the ends) with sigma_s * fps frames; the stream
+// segmenter smooths its speed with the same code.
 std::vector<double> distal_speed(const std::vector<LimbFrame>& frames, double fps, double sigma_s);
 
 // Local minima of `signal`: frames where it stops falling and then rises (a flat bottom
-// reports its first frame). The first and last frames are never minima.
+// reports its first frame). The first and last frames are never minima. The runtime's
+// LocalMinimaTracker (smoothing.h), which the stream segmenter feeds one frame at a time.
 std::vector<int> local_minima(const std::vector<double>& signal);
 
 }  // namespace labanseg
