@@ -22,12 +22,6 @@ namespace {
 // There is no neutral (0_0_0_0) throw in the corpus; this is the longest throw (117 frames).
 const char* kThrow = "perform-effort/throwing_-1_-1_-1_0.bvh";
 
-std::vector<LimbFrame> limb_of(const BodyTracks& tracks, Limb limb) {
-  std::vector<LimbFrame> track(tracks.body.size());
-  limb_track(Span<const RolePose>(tracks.body), limb, Span<LimbFrame>(track));
-  return track;
-}
-
 float feature(const std::vector<float>& values, const char* name) {
   const int i = FeatureBank::find_feature(name);
   REQUIRE_MESSAGE(i >= 0, name);
@@ -46,7 +40,7 @@ TEST_CASE("feature bank agrees with the direct reference on a real throw, both a
   for (Limb limb : {Limb::kRightArm, Limb::kLeftArm}) {
     const std::string name = limb_name(limb);
     CAPTURE(name);
-    const std::vector<LimbFrame> track = limb_of(tracks, limb);
+    const std::vector<LimbFrame> track = limb_track_of(tracks, limb);
     FeatureBank bank;
     REQUIRE(bank.prepare(Span<const LimbFrame>(track), pad) == Status::kOk);
     std::mt19937 rng(limb == Limb::kRightArm ? 1u : 2u);
@@ -72,8 +66,8 @@ TEST_CASE("on a real throw the wrist moves faster and farther than the shoulder"
   const BodyTracks tracks = make_body_tracks(take, take_roles(take));
   // The throwing arm is the one whose wrist travels farther in the body frame.
   FeatureBank right, left;
-  const std::vector<LimbFrame> rt = limb_of(tracks, Limb::kRightArm);
-  const std::vector<LimbFrame> lt = limb_of(tracks, Limb::kLeftArm);
+  const std::vector<LimbFrame> rt = limb_track_of(tracks, Limb::kRightArm);
+  const std::vector<LimbFrame> lt = limb_track_of(tracks, Limb::kLeftArm);
   REQUIRE(right.prepare(Span<const LimbFrame>(rt), 0) == Status::kOk);
   REQUIRE(left.prepare(Span<const LimbFrame>(lt), 0) == Status::kOk);
   const int last = tracks.frame_count() - 1;

@@ -67,12 +67,6 @@ Limb acting_arm(const BodyTracks& tracks, double* right_path, double* left_path)
   return left > right ? Limb::kLeftArm : Limb::kRightArm;
 }
 
-std::vector<LimbFrame> limb_track_of(const BodyTracks& tracks, Limb limb) {
-  std::vector<LimbFrame> track(tracks.body.size());
-  limb_track(Span<const RolePose>(tracks.body), limb, Span<LimbFrame>(track));
-  return track;
-}
-
 EffortClip load_effort_clip(const std::string& path, int min_frames) {
   EffortClip clip;
   clip.path = path;

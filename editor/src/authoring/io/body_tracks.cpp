@@ -74,4 +74,10 @@ BodyTracks make_body_tracks(const Take& take, const RoleMap& roles, FacingSource
   return tracks;
 }
 
+std::vector<LimbFrame> limb_track_of(const BodyTracks& tracks, Limb limb) {
+  std::vector<LimbFrame> track(tracks.body.size());
+  limb_track(Span<const RolePose>(tracks.body), limb, Span<LimbFrame>(track));
+  return track;
+}
+
 }  // namespace labanseg

@@ -34,8 +34,7 @@ std::vector<Limb> selected_limbs(const BodyTracks& tracks, double limbs_param, d
 
 std::vector<LimbFrame> limb_frames(const BodyTracks& tracks, Limb limb) {
   const std::size_t n = tracks.body.size();
-  std::vector<LimbFrame> out(n);
-  limb_track(Span<const RolePose>(tracks.body), limb, Span<LimbFrame>(out));
+  std::vector<LimbFrame> out = limb_track_of(tracks, limb);
   if (tracks.valid.size() != n) return out;
   std::size_t first_valid = 0;
   while (first_valid < n && tracks.valid[first_valid] == 0) ++first_valid;

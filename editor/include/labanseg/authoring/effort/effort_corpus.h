@@ -46,9 +46,6 @@ double role_path_length(const BodyTracks& tracks, JointRole role);
 Limb acting_arm(const BodyTracks& tracks, double* right_path = nullptr,
                 double* left_path = nullptr);
 
-// The limb's track (30 Hz, body frame, mirrored to the right for a left limb).
-std::vector<LimbFrame> limb_track_of(const BodyTracks& tracks, Limb limb);
-
 // Loads one clip: load_take + take_roles + make_body_tracks + the acting arm's limb_track.
 // Labels come from the file name; throws InputError ("PATH: ...") for a name that does not
 // parse, a take that does not load, or a clip shorter than `min_frames` 30 Hz frames.

@@ -8,6 +8,7 @@
 
 #include "labanseg/authoring/io/take.h"
 #include "labanseg/runtime/body_frame.h"
+#include "labanseg/runtime/limb.h"
 #include "labanseg/runtime/role_pose.h"
 
 namespace labanseg {
@@ -39,5 +40,10 @@ RolePose role_pose_at(const Take& take, const WorldTracks& world, const RoleMap&
 // gives a body scale.
 BodyTracks make_body_tracks(const Take& take, const RoleMap& roles,
                             FacingSource facing = FacingSource::kHipsIfMapped);
+
+// The limb's track (runtime limb.h's limb_track over every 30 Hz body-frame pose: mirrored to the
+// right for a left limb), frames outside `valid` as they are. Effort clips are read this way;
+// segmentation reads limb_frames() (limb_signals.h), which holds those frames still.
+std::vector<LimbFrame> limb_track_of(const BodyTracks& tracks, Limb limb);
 
 }  // namespace labanseg
