@@ -13,12 +13,11 @@
 // Usage: node check_bvh_fk.mjs --dump DUMP_TOOL --data SHARED_DATA_DIR --fixtures BVH_FIXTURES
 // When node_modules/three is missing here, runs `npm ci` first (package-lock.json pins three);
 // if that fails, the check fails. Under LABANSEG_REQUIRE_DATA=1 a missing data folder fails too.
-import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
+import { ensurePackages, failer, parseArgs, run } from './check_common.mjs';
+
 const kRelativeTolerance = 1e-4;
 
 // Real clips: the 60 fps one, the largest (a walk whose root travels), and one per other action.
@@ -33,44 +32,17 @@ const kDataClips = [
 const kFixtures = ['good_chain.bvh', 'good_orders.bvh', 'good_six_channel_child.bvh',
   'good_crlf_tabs_sci.bvh'];
 
-function fail(message) {
-  console.error(`check_bvh_fk: FAIL: ${message}`);
-  process.exit(1);
-}
-
-function parseArgs(argv) {
-  const args = {};
-  for (let i = 0; i < argv.length; i += 2) {
-    if (!argv[i].startsWith('--') || i + 1 >= argv.length) fail(`bad arguments: ${argv.join(' ')}`);
-    args[argv[i].slice(2)] = argv[i + 1];
-  }
-  for (const key of ['dump', 'data', 'fixtures']) {
-    if (!args[key]) fail(`missing --${key} (usage: --dump TOOL --data DIR --fixtures DIR)`);
-  }
-  return args;
-}
+const fail = failer('check_bvh_fk');
 
 async function loadThree() {
-  if (!existsSync(path.join(here, 'node_modules', 'three', 'package.json'))) {
-    console.log(`check_bvh_fk: ${here}/node_modules/three is missing: running npm ci`);
-    const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
-    const r = spawnSync(npm, ['ci', '--no-audit', '--no-fund'], { cwd: here, stdio: 'inherit' });
-    if (r.error || r.status !== 0) {
-      fail(`three.js is not installed in ${here}/node_modules and "npm ci" failed ` +
-           `(${r.error ? r.error.message : `exit code ${r.status}`}); run "npm ci" in tests/js ` +
-           'where the npm registry can be reached');
-    }
-  }
+  ensurePackages('check_bvh_fk', ['three'], fail);
   const THREE = await import('three');
   const { BVHLoader } = await import('three/examples/jsm/loaders/BVHLoader.js');
   return { THREE, BVHLoader };
 }
 
 function runDump(tool, file) {
-  const r = spawnSync(tool, [file], { maxBuffer: 1 << 30, encoding: 'utf8' });
-  if (r.error) fail(`cannot run ${tool}: ${r.error.message}`);
-  if (r.status !== 0) fail(`${tool} ${file} exited ${r.status}: ${r.stderr.trim()}`);
-  return JSON.parse(r.stdout);
+  return JSON.parse(run(tool, [file], fail));
 }
 
 // Three.js bone -> the name labanseg gives it ("ENDSITE" children become "<parent>_end", then
@@ -193,7 +165,8 @@ function checkClip(THREE, BVHLoader, tool, file) {
   return { compared: pairs.length * ours.frame_count, relative: maxError / size };
 }
 
-const args = parseArgs(process.argv.slice(2));
+const args = parseArgs(process.argv.slice(2), ['dump', 'data', 'fixtures'],
+                       '--dump TOOL --data DIR --fixtures DIR', fail);
 const { THREE, BVHLoader } = await loadThree();
 const files = kFixtures.map((name) => path.join(args.fixtures, name));
 if (existsSync(args.data)) {

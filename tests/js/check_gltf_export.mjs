@@ -23,54 +23,24 @@
 // When node_modules lacks three or gltf-validator, runs `npm ci` here first (package-lock.json
 // pins both); if that fails, the check fails. Under LABANSEG_REQUIRE_DATA=1 a missing data
 // folder fails too (otherwise the two real takes are skipped with a visible line).
-import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
+import { ensurePackages, failer, parseArgs, run as runTool } from './check_common.mjs';
+
 const kPositionTolerance = 1e-4;  // metres
 
-function fail(message) {
-  console.error(`check_gltf_export: FAIL: ${message}`);
-  process.exit(1);
-}
-
-function parseArgs(argv) {
-  const args = {};
-  for (let i = 0; i < argv.length; i += 2) {
-    if (!argv[i].startsWith('--') || i + 1 >= argv.length) fail(`bad arguments: ${argv.join(' ')}`);
-    args[argv[i].slice(2)] = argv[i + 1];
-  }
-  for (const key of ['labanseg', 'dump', 'data', 'source', 'out']) {
-    if (!args[key]) fail(`missing --${key} (usage: --labanseg BIN --dump TOOL --data DIR --source DIR --out DIR)`);
-  }
-  return args;
-}
+const fail = failer('check_gltf_export');
 
 async function loadModules() {
-  const have = (name) => existsSync(path.join(here, 'node_modules', name, 'package.json'));
-  if (!have('three') || !have('gltf-validator')) {
-    console.log(`check_gltf_export: ${here}/node_modules lacks three or gltf-validator: running npm ci`);
-    const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
-    const r = spawnSync(npm, ['ci', '--no-audit', '--no-fund'], { cwd: here, stdio: 'inherit' });
-    if (r.error || r.status !== 0) {
-      fail(`"npm ci" failed in ${here} (${r.error ? r.error.message : `exit code ${r.status}`}); ` +
-           'run "npm ci" in tests/js where the npm registry can be reached');
-    }
-  }
+  ensurePackages('check_gltf_export', ['three', 'gltf-validator'], fail);
   const THREE = await import('three');
   const { GLTFLoader } = await import('three/examples/jsm/loaders/GLTFLoader.js');
   const validator = (await import('gltf-validator')).default;
   return { THREE, GLTFLoader, validator };
 }
 
-function run(tool, args) {
-  const r = spawnSync(tool, args, { maxBuffer: 1 << 30, encoding: 'utf8' });
-  if (r.error) fail(`cannot run ${tool}: ${r.error.message}`);
-  if (r.status !== 0) fail(`${tool} ${args.join(' ')} exited ${r.status}: ${r.stderr.trim()}`);
-  return r.stdout;
-}
+const run = (tool, args) => runTool(tool, args, fail);
 
 // Made-up Effort outputs for segment `id`: the winner of factor f is element (id + f) % 3.
 const kFactors = ['space', 'time', 'weight', 'flow'];
@@ -261,7 +231,8 @@ function checkThree(THREE, gltf, c, ours, sidecar) {
   console.log(`ok   ${summary}`);
 }
 
-const args = parseArgs(process.argv.slice(2));
+const args = parseArgs(process.argv.slice(2), ['labanseg', 'dump', 'data', 'source', 'out'],
+                       '--labanseg BIN --dump TOOL --data DIR --source DIR --out DIR', fail);
 const { THREE, GLTFLoader, validator } = await loadModules();
 rmSync(args.out, { recursive: true, force: true });
 mkdirSync(args.out, { recursive: true });

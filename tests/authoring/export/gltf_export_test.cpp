@@ -23,9 +23,11 @@
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/truth_csv.h"
+#include "expect_input_error.h"
 #include "test_data.h"
 
 using namespace labanseg;
+using labanseg::test::expect_input_error;
 
 namespace {
 
@@ -302,18 +304,6 @@ std::string read_bytes(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-void expect_input_error(const std::function<void()>& action, const std::string& expected) {
-  try {
-    action();
-    FAIL("expected an InputError containing: " << expected);
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    INFO(what);
-    CHECK(what.find(expected) != std::string::npos);
-    CHECK(what.find('\n') == std::string::npos);
-  }
 }
 
 }  // namespace

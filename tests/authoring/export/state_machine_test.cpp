@@ -7,22 +7,12 @@
 #include <functional>
 
 #include "labanseg/authoring/io/input_error.h"
+#include "expect_input_error.h"
 
 using namespace labanseg;
+using labanseg::test::expect_input_error;
 
 namespace {
-
-void expect_input_error(const std::function<void()>& action, const std::string& expected) {
-  try {
-    action();
-    FAIL("expected an InputError containing: " << expected);
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    INFO(what);
-    CHECK(what.find(expected) != std::string::npos);
-    CHECK(what.find('\n') == std::string::npos);
-  }
-}
 
 bool same(const StateMachine& a, const StateMachine& b) {
   if (a.initial != b.initial || a.states.size() != b.states.size() ||
