@@ -17,7 +17,12 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BIN="$(realpath "${1:-$ROOT/build/editor/labanseg}")"
-DATA="$(realpath "${2:-$ROOT/../shared/data}")"
+# Every command runs from the repository root with the data folder relative to it, so what the
+# report and its pictures print is a repository-relative path (../shared/data/...), never one of
+# the machine it was made on; the chains are segmented from inside the work folder for the same
+# reason.
+DATA="$(realpath --relative-to="$ROOT" "${2:-$ROOT/../shared/data}")"
+cd "$ROOT"
 WORK="$(mktemp -d)"
 [ "${KEEP_WORK:-0}" = 1 ] || trap 'rm -rf "$WORK"' EXIT
 THREADS="${THREADS:-2}"
@@ -27,7 +32,7 @@ log() { echo "[$(($(date +%s) - START)) s] $*" >&2; }
 
 # 1. Held-out Effort model (3 of the 5 actions; fewer restarts than the default model).
 mkdir -p "$WORK/corpus"
-for f in "$DATA"/perform-effort/{Picking,Pointing,walking}_*.bvh; do ln -s "$f" "$WORK/corpus/"; done
+for f in "$DATA"/perform-effort/{Picking,Pointing,walking}_*.bvh; do ln -s "$(realpath "$f")" "$WORK/corpus/"; done
 log "training the held-out model"
 T0=$(date +%s)
 if [ -n "${HELDOUT_MODEL:-}" ]; then  # a model trained by the same command earlier
@@ -138,8 +143,8 @@ log "heatmaps"
 for m in lma lma-paper; do
   "$BIN" segment "$DATA/cmu86/86_01.amc" --method "$m" --params "$WORK/$m.json" --model "$MODEL" \
     --truth "$DATA/cmu86/86_01.motions.csv" --heatmap "$ROOT/docs/quality_86_01_$m.png" --threads "$THREADS" >/dev/null
-  "$BIN" segment "$WORK/waving.bvh" --method "$m" --params "$WORK/$m.json" --model "$MODEL" \
-    --truth "$WORK/waving.csv" --heatmap "$ROOT/docs/quality_waving_chain_$m.png" --threads "$THREADS" >/dev/null
+  (cd "$WORK" && "$BIN" segment waving.bvh --method "$m" --params "$m.json" --model "$MODEL" \
+    --truth waving.csv --heatmap "$ROOT/docs/quality_waving_chain_$m.png" --threads "$THREADS" >/dev/null)
 done
 
 # 7. The report.

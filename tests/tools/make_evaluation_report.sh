@@ -20,8 +20,10 @@
 # Takes about 8 minutes on 2 shared cores (measured 454 s; the LMA tuning is most of it).
 set -euo pipefail
 bin="$(realpath "$1")"
-data="$(realpath "$2")"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
+# The data folder relative to the repository root (every command runs from there), so nothing
+# the report prints names a path of the machine it was made on.
+data="$(realpath --relative-to="$root" "$2")"
 out="${3:-$root/docs/evaluation.md}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -36,7 +38,7 @@ max_eval_other=150
 
 # 1. Held-out model.
 mkdir -p "$tmp/corpus"
-for f in "$pe"/Picking_*.bvh "$pe"/Pointing_*.bvh "$pe"/walking_*.bvh; do ln -s "$f" "$tmp/corpus/"; done
+for f in "$pe"/Picking_*.bvh "$pe"/Pointing_*.bvh "$pe"/walking_*.bvh; do ln -s "$(realpath "$f")" "$tmp/corpus/"; done
 log "training the held-out model"
 "$bin" train --corpus "$tmp/corpus" --restarts 4 --threads 2 --quiet --out "$tmp/heldout.lsm" > "$tmp/train.txt"
 model="$tmp/heldout.lsm"
