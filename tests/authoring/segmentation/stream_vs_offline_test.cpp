@@ -270,7 +270,7 @@ TEST_CASE("stream vs offline: CMU 13_29 at 120 Hz") {
 }
 
 TEST_CASE("stream vs offline: the latency / fidelity trade-off (printed, not checked)") {
-  if (std::getenv("STREAM_TRADEOFF") == nullptr) return;  // STREAM_TRADEOFF=1 authoring_tests -tc="*trade-off*"
+  if (std::getenv("STREAM_TRADEOFF") == nullptr) return;  // STREAM_TRADEOFF=1 authoring_segmentation_tests -tc="*trade-off*"
   for (int patience : {-1, 0, 3}) {
     for (bool late : {false, true}) {
       StreamOptions o;
