@@ -47,6 +47,33 @@ if(LABANSEG_BUILD_EDITOR)
   endforeach()
 endif()
 
+# Every public header compiles on its own (DESIGN.md): one generated translation unit per header
+# of the runtime and of each authoring concern, including it twice (its guard), built with the
+# rest, so a header that leans on what its includers happened to include first fails the build.
+function(labanseg_header_check target link root)
+  set(sources "")
+  foreach(header ${ARGN})
+    file(RELATIVE_PATH name ${root} ${header})  # as its users include it
+    string(MAKE_C_IDENTIFIER ${name} id)
+    set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+    file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${name}\"\n#include \"${name}\"\n")
+    list(APPEND sources ${tu})
+  endforeach()
+  add_library(${target} OBJECT ${sources})
+  target_link_libraries(${target} PRIVATE ${link})
+endfunction()
+file(GLOB runtime_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/include/labanseg/runtime/*.h)
+labanseg_header_check(header_check_runtime labanseg::runtime ${PROJECT_SOURCE_DIR}/runtime/include
+                      ${runtime_headers})
+if(LABANSEG_BUILD_EDITOR)
+  foreach(concern io picture effort segmentation evaluation export document)
+    file(GLOB headers CONFIGURE_DEPENDS
+         ${PROJECT_SOURCE_DIR}/editor/include/labanseg/authoring/${concern}/*.h)
+    labanseg_header_check(header_check_${concern} labanseg::${concern}
+                          ${PROJECT_SOURCE_DIR}/editor/include ${headers})
+  endforeach()
+endif()
+
 # The folder graph (docs/architecture.md): every #include of runtime, the authoring concerns, the
 # CLI, the app, the plugin and the samples keeps to it; and the check itself rejects each kind of
 # wrong edge put into a copy of the tree.
