@@ -25,6 +25,7 @@ endif()
 
 include(cmake/labanseg_warnings.cmake)
 include(cmake/labanseg_layers.cmake)
+include(cmake/labanseg_gl_tests.cmake)
 if(LABANSEG_BUILD_FUZZERS)
   # Instrument every library for coverage so libFuzzer sees inside the parsers; only the fuzz
   # executables link libFuzzer's main (tests/fuzz/CMakeLists.txt).

@@ -14,18 +14,18 @@ labanseg_warnings(engine_host)
 if(NOT LABANSEG_BUILD_TESTS)
   return()
 endif()
-find_program(XVFB_RUN xvfb-run)
-if(NOT XVFB_RUN)
+labanseg_gl_command(gl_run)  # cmake/labanseg_gl_tests.cmake
+if(NOT gl_run)
   message(STATUS "engine_host test: xvfb-run not found; not registered")
   return()
 endif()
 set(model ${PROJECT_SOURCE_DIR}/assets/models/effort.lsm)
-add_test(NAME engine_host COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" $<TARGET_FILE:engine_host>
+add_test(NAME engine_host COMMAND ${gl_run} $<TARGET_FILE:engine_host>
          ${PROJECT_SOURCE_DIR}/assets/takes/sample.bvh --model ${model}
          --screenshot ${CMAKE_CURRENT_BINARY_DIR}/engine_host.png --frames 6 --game-seconds 20)
 set_tests_properties(engine_host PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*engine_host.png \\([0-9]+ frames pushed, [1-9][0-9]* events\\)"
-  TIMEOUT 300 RESOURCE_LOCK xvfb ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-add_test(NAME engine_host_missing_take COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x900x24" $<TARGET_FILE:engine_host>
+  TIMEOUT 300 RESOURCE_LOCK xvfb)
+add_test(NAME engine_host_missing_take COMMAND ${gl_run} $<TARGET_FILE:engine_host>
          ${CMAKE_CURRENT_BINARY_DIR}/no_such_take.bvh --model ${model} --screenshot ${CMAKE_CURRENT_BINARY_DIR}/none.png)
 set_tests_properties(engine_host_missing_take PROPERTIES WILL_FAIL TRUE TIMEOUT 120 RESOURCE_LOCK xvfb)

@@ -6,19 +6,17 @@ target_link_libraries(editor_ui_tests PRIVATE labanseg_editor_app labanseg_test_
 target_include_directories(editor_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 labanseg_warnings(editor_ui_tests)
 
-find_program(XVFB_RUN xvfb-run)
-if(NOT XVFB_RUN)
+labanseg_gl_command(LABANSEG_XVFB)  # cmake/labanseg_gl_tests.cmake
+if(NOT LABANSEG_XVFB)
   message(STATUS "editor UI tests: xvfb-run not found; not registered (apt-get install xvfb)")
   return()
 endif()
-set(LABANSEG_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x900x24")
 add_test(NAME editor_ui_tests COMMAND ${LABANSEG_XVFB} $<TARGET_FILE:editor_ui_tests> "--test-case-exclude=*crash*,docs*")
 add_test(NAME editor_crash_recovery COMMAND ${LABANSEG_XVFB} $<TARGET_FILE:editor_ui_tests> "--test-case=*crash*")
 add_test(NAME editor_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_cli.sh $<TARGET_FILE:labanseg-editor>
          ${LABANSEG_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/editor_cli_scratch)
+set_tests_properties(editor_cli PROPERTIES ENVIRONMENT "LABANSEG_GL_PRELOAD=${LABANSEG_GL_PRELOAD}")
 set(editor_tests editor_ui_tests editor_crash_recovery editor_cli)
-# Mesa and X11 keep allocations alive until exit; leak reports there are not ours. xvfb-run -a
-# picks a free display by looking for lock files, which races when two start at once: one at a
-# time.
-set_tests_properties(${editor_tests} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb
-                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+# xvfb-run -a picks a free display by looking for lock files, which races when two start at
+# once: one at a time. Leaks are checked (what Mesa and X11 keep until exit: tests/lsan.supp).
+set_tests_properties(${editor_tests} PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)

@@ -5,7 +5,8 @@ set -euo pipefail
 editor="$1"; data="$2"; scratch="$3"
 rm -rf "$scratch"; mkdir -p "$scratch"
 export LABANSEG_AUTOSAVE_DIR="$scratch/autosave" LABANSEG_CONFIG_DIR="$scratch/config"
-xvfb() { xvfb-run -a -s "-screen 0 1600x900x24" "$@"; }
+# LABANSEG_GL_PRELOAD: what a sanitizer build preloads into GL programs (cmake/labanseg_gl_tests.cmake).
+xvfb() { xvfb-run -a -s "-screen 0 1600x900x24" env ${LABANSEG_GL_PRELOAD:+LD_PRELOAD="$LABANSEG_GL_PRELOAD"} "$@"; }
 fail() { echo "FAIL: $*"; exit 1; }
 
 xvfb "$editor" "$data/cmu86/86_01.amc" --screenshot "$scratch/shot.png" --frames 3 \

@@ -53,9 +53,10 @@ if(Python3_Interpreter_FOUND)
   set(ctypes_env "")
   if(LABANSEG_SANITIZE)
     # An ASan-instrumented shared library in an uninstrumented interpreter: the runtime goes first.
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                    OUTPUT_VARIABLE asan_lib OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set(ctypes_env "LD_PRELOAD=${asan_lib};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    # Leak checking stays off for this one process: the interpreter keeps its own objects until
+    # exit and does not free them. The same library calls are leak-checked in plugin_api_tests
+    # and plugin_c99_*.
+    set(ctypes_env "LD_PRELOAD=${LABANSEG_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
   set_tests_properties(plugin_ctypes_86_01 PROPERTIES FIXTURES_REQUIRED plugin_ref_86_01
                        PASS_REGULAR_EXPRESSION "ctypes_stream: OK|SKIPPED" ENVIRONMENT "${ctypes_env}")
@@ -73,5 +74,4 @@ endif()
 add_test(NAME plugin_install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh
          ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/consumer
          ${CMAKE_CURRENT_BINARY_DIR}/install_consumer ${model} "${consumer_flags}")
-set_tests_properties(plugin_install_consumer PROPERTIES TIMEOUT 600
-                     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+set_tests_properties(plugin_install_consumer PROPERTIES TIMEOUT 600)
