@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "labanseg/runtime/span.h"
@@ -69,7 +70,7 @@ T gaussian_smooth_at(SampleAt sample, long long i, long long n, Span<const T> ke
 // The same over a span: sample i of `in` smoothed (NaN past the end).
 template <typename T>
 T gaussian_smooth_at(Span<const T> in, std::size_t i, Span<const T> kernel) {
-  if (i >= in.size()) return std::nan("");
+  if (i >= in.size()) return std::numeric_limits<T>::quiet_NaN();
   return gaussian_smooth_at<T>([in](long long j) { return in[static_cast<std::size_t>(j)]; },
                                static_cast<long long>(i), static_cast<long long>(in.size()),
                                kernel);
@@ -122,7 +123,7 @@ class LocalMinimaTracker {
   bool has_candidate_ = false;
   long long candidate_ = 0;
   double candidate_value_ = 0.0;
-  double previous_ = std::nan("");
+  double previous_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Every local minimum of `signal` (LocalMinimaTracker's rule), in order.
