@@ -277,6 +277,27 @@ TEST_CASE("glTF: bad files give one-line errors naming the problem") {
                        InputError);
 }
 
+TEST_CASE("glTF: an animation past the sample budget is refused, naming its length") {
+  const std::string text = to_text(three_joint_model(), false);  // 'wave': 31 frames x 3 joints
+  CHECK(parse_gltf(text, "mem.gltf", "", 30.0, 93).frame_count == 31);
+  try {
+    parse_gltf(text, "bad.gltf", "", 30.0, 92);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.rfind("bad.gltf: ", 0) == 0);
+    CHECK(what.find("lasts 1.0") != std::string::npos);
+    CHECK(what.find("exceed the 92 samples accepted") != std::string::npos);
+  }
+  // What the fuzzer found (CI, 2026-12-18): 1.4 KB of GLB whose keys span 131,072 s, 3.9 million
+  // frames at 30 fps, under the default budget; it is the fuzzer's seed now, refused at its budget.
+  const std::string slow =
+      read_file_bytes(test::source_path("tests/fixtures/gltf/fuzz_long_animation.glb"));
+  CHECK_THROWS_WITH_AS(parse_gltf(slow, "slow.glb", "", 30.0, 200000),
+                       doctest::Contains("exceed the 200000 samples accepted"), InputError);
+}
+
 TEST_CASE("glTF: the committed fixtures load from disk through load_take") {
   const tinygltf::Model model = three_joint_model();
   const bool write = std::getenv("LABANSEG_WRITE_FIXTURES") != nullptr;

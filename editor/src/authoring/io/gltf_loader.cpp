@@ -36,7 +36,6 @@ namespace {
 // Caps that keep a hostile file from asking for giant allocations.
 constexpr std::size_t kMaxKeys = 10'000'000;       // elements of one accessor
 constexpr std::int64_t kMaxFrames = 10'000'000;    // resampled frames
-constexpr std::uint64_t kMaxSamples = 10'000'000;  // frames x joints
 constexpr std::size_t kMaxJoints = 10000;
 
 // A node transform: translation, rotation, per-axis scale.
@@ -298,7 +297,7 @@ tinygltf::Model parse_model(const std::string& bytes, const std::string& path) {
 }  // namespace
 
 Take parse_gltf(const std::string& bytes, const std::string& path, const std::string& animation,
-                double fps) {
+                double fps, std::uint64_t max_samples) {
   if (!(fps > 0.0) || !(fps <= 10000.0)) {
     throw InputError::in_file(
         path, "resampling rate " + std::to_string(fps) + " fps is not in (0, 10000]");
@@ -472,11 +471,11 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
   if (!(t0 <= t1)) reader.fail(anim_label + " animates none of the joints of " + source);
   const double frames_real = std::floor((t1 - t0) * fps + 1e-6) + 1.0;
   if (!(frames_real <= static_cast<double>(kMaxFrames)) ||
-      frames_real * static_cast<double>(joints.size()) > static_cast<double>(kMaxSamples)) {
+      frames_real * static_cast<double>(joints.size()) > static_cast<double>(max_samples)) {
     reader.fail(anim_label + " lasts " + std::to_string(t1 - t0) +
                 " s: " + std::to_string(frames_real) + " frames at " + std::to_string(fps) +
                 " fps for " + std::to_string(joints.size()) + " joints exceed the " +
-                std::to_string(kMaxSamples) + " samples accepted");
+                std::to_string(max_samples) + " samples accepted");
   }
   const int frames = static_cast<int>(frames_real);
 
