@@ -4,6 +4,8 @@
 // in the layout of the paper's Table 3, behaviour-level boundary recall/precision and the
 // pair-AUC diagnostic (DESIGN.md "Evaluation"); with --downstream also the paper's Table 4
 // (eval_downstream.h).
+// `labanseg eval --suite FILE [--source NAME] ...` takes a benchmark suite's takes instead
+// (benchmark_suite.h): that source's, or every source's; the JSON then names each take's source.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -83,6 +85,7 @@ void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& take
                 [k](const Run& r) { return fmt("%.1f", r.ev.per_take[k].counts.similarity()); });
     }
   }
+  print_row("Boundary F1 (motion truth)", runs, [](const Run& r) { return fmt("%.2f", r.ev.boundary.f1()); });
   print_row("Automatic segments", runs, [](const Run& r) { return std::to_string(r.ev.segments); });
   print_row("Pair AUC", runs, [](const Run& r) {
     return std::isnan(r.ev.pair_auc) ? std::string("n/a") : fmt("%.3f", r.ev.pair_auc);
@@ -113,6 +116,16 @@ void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& take
   }
 }
 
+nlohmann::json boundary_json(const BoundaryCounts& b) {
+  return {{"recall", b.recall()},
+          {"precision", b.precision()},
+          {"f1", b.f1()},
+          {"truth_boundaries", b.truth_boundaries},
+          {"truth_recalled", b.truth_recalled},
+          {"detected_boundaries", b.detected_boundaries},
+          {"detected_near_truth", b.detected_near_truth}};
+}
+
 nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>& takes,
                        double tolerance) {
   nlohmann::json j;
@@ -138,6 +151,7 @@ nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>
     m["unmatched_auto"] = ev.counts.unmatched_auto;
     m["similarity"] = ev.counts.similarity();
     m["segments"] = ev.segments;
+    m["boundary"] = boundary_json(ev.boundary);
     m["pair_auc"] = std::isnan(ev.pair_auc) ? nlohmann::json(nullptr) : nlohmann::json(ev.pair_auc);
     m["pairs"] = ev.pairs;
     m["positive_pairs"] = ev.positive_pairs;
@@ -156,7 +170,9 @@ nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>
                           {"matched", te.counts.matched},
                           {"unmatched_manual", te.counts.unmatched_manual},
                           {"unmatched_auto", te.counts.unmatched_auto},
-                          {"similarity", te.counts.similarity()}};
+                          {"similarity", te.counts.similarity()},
+                          {"manual_spans", te.manual_spans},
+                          {"boundary", boundary_json(te.boundary)}};
       if (te.has_behaviours) {
         p["behaviour_recall"] = te.behaviour.recall();
         p["behaviour_precision"] = te.behaviour.precision();
@@ -179,7 +195,8 @@ int run_eval(int argc, char** argv) {
     print_relational_feature_table();
     return 0;
   }
-  args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads"});
+  args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads", "--suite",
+                   "--source"});
   const double tolerance = tolerance_option(args);
 
   // Parameter files first: they are small, and a bad one should fail before takes load.
@@ -196,8 +213,20 @@ int run_eval(int argc, char** argv) {
                            : (file_methods.empty() ? parse_method_list("all") : file_methods);
   for (const std::string& m : file_methods) parse_method_list(m);  // unknown method in a file
 
-  const std::vector<EvalTake> takes =
-      load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"));
+  const std::vector<LoadedSource> sources = suite_sources(args, false);
+  if (!sources.empty() && (!args.positional().empty() || lists.has("--truth") || lists.has("--behaviours")))
+    throw UsageError{"give TAKE... --truth CSV... or --suite FILE, not both"};
+  std::vector<EvalTake> takes;
+  std::vector<std::string> take_source;  // per take: its suite source ("" without --suite)
+  if (sources.empty()) {
+    takes = load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"));
+  }
+  for (const LoadedSource& s : sources) {
+    for (const EvalTake& t : s.takes) {
+      takes.push_back(t);
+      take_source.push_back(s.name);
+    }
+  }
   EffortModel model;
   const MethodContext context = method_context(args, methods, model);
 
@@ -224,6 +253,7 @@ int run_eval(int argc, char** argv) {
   }
   if (args.flag("--json")) {
     nlohmann::json j = to_json(runs, takes, tolerance);
+    for (std::size_t k = 0; k < take_source.size(); ++k) j["takes"][k]["source"] = take_source[k];
     if (args.flag("--downstream")) j["downstream"] = downstream_json(downstream, takes);
     std::printf("%s\n", j.dump(2).c_str());
   } else {

@@ -51,6 +51,28 @@ std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
   return out;
 }
 
+std::vector<LoadedSource> suite_sources(const Args& args, bool tuned_only) {
+  if (!args.has("--suite")) {
+    if (args.has("--source") || args.has("--hold-out")) throw UsageError{"--source and --hold-out need --suite FILE"};
+    return {};
+  }
+  if (args.has("--source") && args.has("--hold-out")) throw UsageError{"give --source or --hold-out, not both"};
+  const Suite suite = read_suite(args.value("--suite"));
+  std::vector<LoadedSource> out;
+  if (args.has("--source")) {
+    out.push_back(load_source(suite.source(args.value("--source"))));
+    return out;
+  }
+  const std::string held_out = args.value("--hold-out");
+  if (!held_out.empty()) suite.source(held_out);  // an unknown name is an error, not a no-op
+  for (const SuiteSource& s : suite.sources) {
+    if (s.name == held_out || (tuned_only && !s.tuned)) continue;
+    out.push_back(load_source(s));
+  }
+  if (out.empty()) throw UsageError{"the suite leaves no source to work on"};
+  return out;
+}
+
 std::vector<std::string> parse_method_list(const std::string& text) {
   const std::vector<std::string> known = method_names();
   if (text == "all") return known;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli_args.h"
+#include "labanseg/authoring/evaluation/benchmark_suite.h"
 #include "labanseg/authoring/evaluation/evaluation.h"
 
 namespace labanseg::cli {
@@ -36,6 +37,12 @@ class ListArgs {
 std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
                                       const std::vector<std::string>& truth,
                                       const std::vector<std::string>& behaviours);
+
+// The sources of --suite FILE a command works on (benchmark_suite.h): with --source NAME that
+// source alone (tuned or not); with --hold-out NAME every tuned source but that one; else every
+// tuned source (`tuned_only`) or every source. UsageError when --source or --hold-out is given
+// without --suite, or both are given.
+std::vector<LoadedSource> suite_sources(const Args& args, bool tuned_only);
 
 // "all" -> every registered method; "velocity,kcs" -> those. Throws UsageError naming the
 // known methods for an unknown one.

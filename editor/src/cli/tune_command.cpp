@@ -2,6 +2,9 @@
 //  [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json]`: grid descent over the method's granularity
 //  parameters on the
 // similarity score summed over the takes (paper 5.1; param_tuner.h), written as a params file.
+// `labanseg tune --suite FILE [--hold-out NAME | --source NAME] ...` tunes on a benchmark
+// suite's sources instead (benchmark_suite.h): the objective is the mean over the sources of
+// similarity per truth span, so that every source weighs alike.
 #include <cstdio>
 
 #include "commands.h"
@@ -16,7 +19,8 @@ int run_tune(int argc, char** argv) {
   ListArgs lists(argc, argv, 2, {"--truth"});
   const Args args(lists.argc(), lists.argv(), 1, {});
   args.allow_only(
-      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params"});
+      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params", "--suite",
+       "--hold-out", "--source"});
   if (!args.has("--method")) throw UsageError{"--method M is required"};
   if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
   const std::vector<std::string> names = parse_method_list(args.value("--method"));
@@ -28,7 +32,11 @@ int run_tune(int argc, char** argv) {
     throw UsageError{"--max-evaluations must be in [1, 100000]"};
   options.max_evaluations = static_cast<int>(max_eval);
 
-  const std::vector<EvalTake> takes = load_eval_takes(args.positional(), lists.list("--truth"), {});
+  const std::vector<LoadedSource> sources = suite_sources(args, true);
+  if (!sources.empty() && (!args.positional().empty() || lists.has("--truth")))
+    throw UsageError{"give TAKE... --truth CSV... or --suite FILE, not both"};
+  const std::vector<EvalTake> takes =
+      sources.empty() ? load_eval_takes(args.positional(), lists.list("--truth"), {}) : std::vector<EvalTake>{};
   EffortModel model;
   const MethodContext context = method_context(args, names, model);
   const auto method = make_method(names.front());
@@ -42,18 +50,36 @@ int run_tune(int argc, char** argv) {
     }
     start = given.params;
   }
-  const TuneResult r = tune_method(*method, resolve_params(*method, start), takes, options, context);
+  const TuneResult r =
+      sources.empty()
+          ? tune_method(*method, resolve_params(*method, start), takes, options, context)
+          : tune_params(*method, resolve_params(*method, start),
+                        [&](const MethodParams& params) {
+                          return suite_objective(*method, params, sources, options.tolerance_s, context);
+                        },
+                        options);
 
   ParamsFile f;
   f.method = method->name();
   f.params = r.params;
   for (const EvalTake& t : takes) f.tuned_on.push_back(t.path);
+  for (const LoadedSource& s : sources) {
+    for (const EvalTake& t : s.takes) f.tuned_on.push_back(t.path);
+  }
   f.score = r.score;
   write_params_file(args.value("--out"), f);
 
-  std::printf(
-      "tuned %s on %zu take(s), tolerance %.2f s: similarity %.1f -> %.1f in %d evaluations\n",
-      f.method.c_str(), takes.size(), options.tolerance_s, r.start_score, r.score, r.evaluations);
+  if (sources.empty()) {
+    std::printf("tuned %s on %zu take(s), tolerance %.2f s: similarity %.1f -> %.1f in %d evaluations\n",
+                f.method.c_str(), takes.size(), options.tolerance_s, r.start_score, r.score, r.evaluations);
+  } else {
+    std::string source_names;
+    for (const LoadedSource& s : sources) source_names += (source_names.empty() ? "" : ", ") + s.name;
+    std::printf("tuned %s on %zu source(s) (%s), tolerance %.2f s: mean similarity per span %.3f -> %.3f in %d "
+                "evaluations\n",
+                f.method.c_str(), sources.size(), source_names.c_str(), options.tolerance_s, r.start_score, r.score,
+                r.evaluations);
+  }
   for (const ParamSpec& p : method->params()) {
     std::printf("  %-18s %-10g %s%s\n", p.name.c_str(), r.params.at(p.name), p.unit.c_str(),
                 p.tuned ? "" : "  (not tuned)");

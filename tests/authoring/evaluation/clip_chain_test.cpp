@@ -148,6 +148,26 @@ TEST_CASE("clip chain: option and skeleton errors are one line naming the clip")
   moved.skeleton.joints[1].rest_translation.y() = 0.6;
   CHECK_THROWS_WITH_AS(chain_clips({a, moved}, {}),
                        doctest::Contains("moved.bvh: skeleton differs"), InputError);
+  // Joints whose translation the position channels animate, and End Sites, may differ in rest
+  // offset (captures of one performer do: the Bandai-Namco Hips and Head_end); others may not.
+  Take animated_a = bend_take("animated_a.bvh", 10, 0.0, 1.0, 0.0);
+  Take animated_b = bend_take("animated_b.bvh", 10, 0.0, 1.0, 0.0);
+  for (Take* t : {&animated_a, &animated_b}) {
+    t->skeleton.joints[1].channels = {Channel::kXposition, Channel::kYposition, Channel::kZposition};
+    t->skeleton.joints.push_back(Joint{"Arm_end", 1, Eigen::Vector3d(0.0, 0.1, 0.0), {}, {}});
+    std::vector<LocalTransform> local;
+    for (int f = 0; f < t->frame_count; ++f) {
+      local.push_back(t->local[static_cast<std::size_t>(2 * f)]);
+      local.push_back(t->local[static_cast<std::size_t>(2 * f + 1)]);
+      local.push_back(LocalTransform{Eigen::Vector3d(0.0, 0.1, 0.0), Eigen::Quaterniond::Identity()});
+    }
+    t->local = local;
+  }
+  animated_b.skeleton.joints[1].rest_translation.y() = 0.6;
+  animated_b.skeleton.joints[2].rest_translation.y() = 0.0;
+  const ClipChain relaxed = chain_clips({animated_a, animated_b}, {});
+  CHECK(relaxed.take.skeleton.joints[2].rest_translation.y() == doctest::Approx(0.1));  // the first clip's
+  CHECK(relaxed.clips.size() == 2);
   ClipChainOptions bad;
   bad.min_hold_s = 2.0;
   bad.max_hold_s = 1.0;

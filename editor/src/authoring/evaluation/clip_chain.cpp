@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string_view>
 
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
@@ -31,6 +32,27 @@ std::string describe_joint(const Skeleton& s, int j) {
   return "joint " + std::to_string(j) + " '" + s.joints[static_cast<std::size_t>(j)].name + "'";
 }
 
+// True when the joint's translation is animated (position channels): its rest translation
+// is then the capture's rest pose only, and may differ between clips of one skeleton (the
+// Bandai-Namco clips' Hips offsets do).
+bool animated_translation(const Joint& j) {
+  return std::any_of(j.channels.begin(), j.channels.end(), [](Channel c) {
+    return c == Channel::kXposition || c == Channel::kYposition || c == Channel::kZposition;
+  });
+}
+
+// True for an End Site (named "<parent>_end", no channels, no children): its offset moves nothing but itself, and
+// captures of one performer may leave it out (the Bandai-Namco clips' Head_end is 10 cm in
+// some files, 0 in others). The chain keeps the first clip's.
+bool end_site(const Skeleton& s, int j) {
+  const Joint& joint = s.joints[static_cast<std::size_t>(j)];
+  const std::string_view suffix = "_end";  // the BVH reader's name for an End Site
+  if (!joint.channels.empty() || joint.name.size() <= suffix.size() ||
+      joint.name.compare(joint.name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  return std::none_of(s.joints.begin(), s.joints.end(), [j](const Joint& o) { return o.parent == j; });
+}
+
 void check_same_skeleton(const Take& first, const Take& clip) {
   const Skeleton& a = first.skeleton;
   const Skeleton& b = clip.skeleton;
@@ -47,7 +69,9 @@ void check_same_skeleton(const Take& first, const Take& clip) {
                                 prefix + describe_joint(b, j) + ", expected '" + ja.name + "'");
     if (ja.parent != jb.parent)
       throw InputError::in_file(clip.source, prefix + describe_joint(b, j) + " has another parent");
-    if ((ja.rest_translation - jb.rest_translation).norm() > kOffsetTolerance ||
+    const bool both_animated =
+        (animated_translation(ja) && animated_translation(jb)) || (end_site(a, j) && end_site(b, j));
+    if ((!both_animated && (ja.rest_translation - jb.rest_translation).norm() > kOffsetTolerance) ||
         ja.rest_rotation.angularDistance(jb.rest_rotation) > 1e-6)
       throw InputError::in_file(clip.source,
                                 prefix + describe_joint(b, j) + " has another rest offset");

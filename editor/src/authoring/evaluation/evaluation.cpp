@@ -35,12 +35,12 @@ double take_duration_s(const BodyTracks& tracks) {
 }  // namespace
 
 EvalTake load_eval_take(const std::string& take_path, const std::string& truth_csv,
-                        const std::string& behaviours_csv) {
+                        const std::string& behaviours_csv, const std::string& roles_json) {
   EvalTake t;
   t.path = take_path;
   t.take = load_take(take_path);
-  t.tracks = make_body_tracks(t.take, take_roles(t.take));
-  t.truth = read_truth_csv(truth_csv, t.take.fps);
+  t.tracks = make_body_tracks(t.take, take_roles(t.take, roles_json));
+  if (!truth_csv.empty() && truth_csv != "-") t.truth = read_truth_csv(truth_csv, t.take.fps);
   if (!behaviours_csv.empty() && behaviours_csv != "-") {
     t.behaviours = read_truth_csv(behaviours_csv, t.take.fps);
   }
@@ -100,14 +100,18 @@ MethodEvaluation evaluate_method(const SegmentationMethod& method, const MethodP
     te.manual_spans = static_cast<int>(t.truth.size());
     te.annotators = static_cast<int>(spans_by_annotator(t.truth).size());
     te.counts = score_segments(segments, t.truth, tolerance_s, t.tracks.fps);
+    const double duration = take_duration_s(t.tracks);
+    const std::vector<double> detected_boundaries =
+        span_boundaries(to_time_spans(segments, t.tracks.fps), duration, tolerance_s);
+    for (const std::vector<TimeSpan>& manual : spans_by_annotator(t.truth)) {
+      te.boundary += score_boundaries(span_boundaries(manual, duration, tolerance_s), detected_boundaries, tolerance_s);
+    }
+    ev.boundary += te.boundary;
     if (!t.behaviours.empty()) {
-      const double duration = take_duration_s(t.tracks);
       const std::vector<double> truth_b =
           span_boundaries(truth_time_spans(t.behaviours), duration, tolerance_s);
-      const std::vector<double> detected_b =
-          span_boundaries(to_time_spans(segments, t.tracks.fps), duration, tolerance_s);
       te.has_behaviours = true;
-      te.behaviour = score_boundaries(truth_b, detected_b, tolerance_s);
+      te.behaviour = score_boundaries(truth_b, detected_boundaries, tolerance_s);
       ev.has_behaviours = true;
       ev.behaviour += te.behaviour;
     }

@@ -122,12 +122,26 @@ void prepare_limb_bank(const EffortModel& model, const std::vector<LimbFrame>& f
   }
 }
 
+double limb_speed_scale(const std::vector<double>& speed) {
+  if (speed.empty()) return 0.0;
+  std::vector<double> sorted = speed;
+  const std::size_t k = (sorted.size() - 1) * 95 / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+  return sorted[k];
+}
+
+double pruned_threshold(const std::vector<double>& speed, const LmaOptions& options) {
+  return options.pruned_speed_fraction > 0.0 ? options.pruned_speed_fraction * limb_speed_scale(speed)
+                                             : options.pruned_speed_threshold;
+}
+
 std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options) {
   const std::vector<double> speed = distal_speed(frames, 30.0, options.speed_sigma_s);
   const int n = static_cast<int>(frames.size());
+  const double threshold = pruned_threshold(speed, options);
   std::vector<int> out = {0};
   for (int m : local_minima(speed)) {
-    if (speed[static_cast<std::size_t>(m)] < options.pruned_speed_threshold) out.push_back(m);
+    if (speed[static_cast<std::size_t>(m)] < threshold) out.push_back(m);
   }
   out.push_back(n - 1);
   // A long gap ends the motion before it and starts the one after it.

@@ -90,12 +90,21 @@ class ScoredLmaMethod : public SegmentationMethod {
     specs.push_back(search);
     specs.push_back({"pruned_speed_threshold", 1.5, 0.1, 10.0, 0.5, "body units/s",
                      "pruned search: speed minima of the end effector below this are candidate boundaries"});
+    specs.push_back({"pruned_speed_fraction", 0.0, 0.0, 1.0, 0.05, "of the limb's 95th-percentile speed",
+                     "when > 0: the pruned search's threshold calibrated on the take, this fraction of the limb's "
+                     "95th-percentile speed (pruned_speed_threshold is then unused)"});
+    // Learned from truth, not tuned: docs/benchmark.py sets it per fold to the geometric mean
+    // length of the tuning sources' truth spans.
+    ParamSpec typical{"length_prior_s", 1.5, 0.3, 10.0, 0.25, "s",
+                      "typical motion length of the length term's log-normal prior (w_length; learned from truth)"};
+    typical.tuned = false;
+    specs.push_back(typical);
     for (int t = 0; t < kPairTermCount; ++t) {
       const PairTerm term = static_cast<PairTerm>(t);
       ParamSpec w{std::string("w_") + pair_term_name(term), default_weight(term), -4.0, 4.0, 0.5,
                   "weight of a z-score", std::string("pair score: weight of the ") + pair_term_name(term) +
                                              " term (pair_score.h); 0 = off"};
-      w.tuned = false;
+      w.tuned = term == PairTerm::kLength;  // the new term's weight is the tuner's to find
       specs.push_back(w);
     }
     ParamSpec window{"effort_window_frames", 20.0, 0.0, 60.0, 5.0, "frames at 30 Hz",
@@ -117,6 +126,9 @@ class ScoredLmaMethod : public SegmentationMethod {
                    "(0 = off); keeps still limbs (legs during arm gestures) from proposing motions"};
     gate.tuned = false;
     specs.push_back(gate);
+    specs.push_back({"min_peak_fraction", 0.0, 0.0, 1.0, 0.05, "of the body's 95th-percentile speed",
+                     "decoder 1: when > 0, a pair is eligible only when its limb's end effector reaches this fraction of "
+                     "the fastest limb's 95th-percentile speed over the take (the gate calibrated on the take)"});
     specs.push_back({"sigma_frames", 2.0, 0.0, 15.0, 1.0, "frames at 30 Hz",
                      "decoder 0: Gaussian smoothing of the start/end scores"});
     specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
@@ -214,6 +226,8 @@ class ScoredLmaMethod : public SegmentationMethod {
   std::size_t speculate(const SegmentationInput& input, const MethodParams& params, double reach,
                         const std::atomic<bool>* cancel) const {
     if (input.effort_model == nullptr || !input.repeated || param(params, "dense") >= 0.5) return 0;
+    // The editor's slider moves the absolute threshold; a calibrated one has no slider yet.
+    if (param(params, "pruned_speed_fraction") > 0.0) return 0;
     const BodyTracks& tracks = require_tracks(input, name());
     const LmaOptions options = limb_analysis_options(input, params, tracks);
     const double at = options.pruned_speed_threshold;
@@ -271,6 +285,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::vector<double> score;  // one per analysis.candidates
     std::vector<float> sorted_score;
     std::vector<double> peak_speed;  // per candidate: the end effector's top speed inside, body units/s
+    double speed_scale = 0.0;        // the limb's 95th-percentile speed over the take (limb_speed_scale)
   };
 
   static double default_weight(PairTerm term) {
@@ -312,10 +327,13 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::shared_ptr<const LmaLimbAnalysis> analysis;
     std::shared_ptr<const PairTerms> terms;
     std::shared_ptr<const std::vector<double>> peak_speed;
+    double speed_scale = 0.0;  // limb_speed_scale() of the limb's speed
   };
   // Enough for one take's limbs and the idle-time analyses around the threshold on show
-  // (speculate(): kSpeculatedPerLimb a limb); ~1 MB each on a 38 s take (the band).
-  static constexpr std::size_t kCacheEntries = 80;
+  // (speculate(): kSpeculatedPerLimb a limb), and for the tuner's benchmark suite (28 takes x 4
+  // limbs at two thresholds: docs/benchmark.md; 80 made every evaluation recompute every limb);
+  // ~1 MB each on a 38 s take (the band).
+  static constexpr std::size_t kCacheEntries = 256;
 
   // Raw range features of the last few limb tracks (RangeFeatureCache), when the input says
   // the take is segmented repeatedly (the editor): a new pruned speed threshold or Effort
@@ -375,6 +393,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     LmaOptions options = lma_options(params, input.threads);
     options.effort_window_frames = effort_windows ? static_cast<int>(param(params, "effort_window_frames")) : 0;
     options.max_segment_frames = static_cast<int>(std::lround(param(params, "max_length_s") * 30.0));
+    options.pruned_speed_fraction = param(params, "pruned_speed_fraction");
     options.gaps = gap_spans(long_gaps(tracks));  // no candidate across a long gap (track_gaps.h)
     return options;
   }
@@ -439,6 +458,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     entry.key = key;
     entry.terms = std::make_shared<const PairTerms>(compute_pair_terms(in));
     entry.peak_speed = std::make_shared<const std::vector<double>>(peak_speeds(speed, analysis->candidates));
+    entry.speed_scale = limb_speed_scale(speed);
     entry.analysis = std::move(analysis);
     if (computed != nullptr) *computed = true;
     std::lock_guard<std::mutex> lock(cache_mutex_);
@@ -471,6 +491,13 @@ class ScoredLmaMethod : public SegmentationMethod {
       l.peak_speed = *entry.peak_speed;
       for (std::size_t t = 0; t < all_terms.size(); ++t) {
         all_terms[t].insert(all_terms[t].end(), (*entry.terms)[t].begin(), (*entry.terms)[t].end());
+      }
+      l.speed_scale = entry.speed_scale;
+      if (weights[static_cast<std::size_t>(PairTerm::kLength)] != 0.0) {  // depends on a parameter: not cached
+        std::vector<double>& length = all_terms[static_cast<std::size_t>(PairTerm::kLength)];
+        length.resize(length.size() - l.analysis.candidates.size());
+        const double typical_s = param(params, "length_prior_s");
+        for (const CandidateSpan& c : l.analysis.candidates) length.push_back(length_term(c.first, c.last, typical_s));
       }
       if (!body_speed.empty()) {  // depends on every limb, so it is not cached with the limb's terms
         std::vector<double>& body = all_terms[static_cast<std::size_t>(PairTerm::kBodyDepth)];
@@ -551,7 +578,12 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::vector<Segment> out;
     if (param(params, "decoder") >= 0.5) {
       const double threshold = param(params, "select_threshold");
-      const double min_peak = param(params, "min_peak_speed");
+      double min_peak = param(params, "min_peak_speed");
+      if (param(params, "min_peak_fraction") > 0.0) {  // calibrated: a share of the fastest limb's scale
+        double scale = 0.0;
+        for (const LimbScore& l : limbs) scale = std::max(scale, l.speed_scale);
+        min_peak = param(params, "min_peak_fraction") * scale;
+      }
       std::vector<WeightedInterval> intervals;
       std::vector<std::pair<std::size_t, std::size_t>> source;  // (limb, candidate)
       for (std::size_t k = 0; k < limbs.size(); ++k) {

@@ -44,6 +44,7 @@ const char* pair_term_name(PairTerm term) {
     case PairTerm::kLabelAgreement: return "label_agreement";
     case PairTerm::kDeviation: return "deviation";
     case PairTerm::kBodyDepth: return "body_depth";
+    case PairTerm::kLength: return "length";
     case PairTerm::kCount: break;
   }
   return "unknown";
@@ -53,6 +54,12 @@ double depth_term(const std::vector<double>& speed, int a, int b) {
   const double peak = peak_of(speed, a, b);
   const double floor = std::max(at(speed, a), at(speed, b));
   return std::log((peak + kSpeedEpsilon) / (floor + kSpeedEpsilon));
+}
+
+double length_term(int a, int b, double typical_s) {
+  const double length_s = (b - a + 1) / 30.0;
+  const double r = std::log(length_s / typical_s);
+  return -r * r;
 }
 
 double single_term(const std::vector<double>& speed, int a, int b) {

@@ -29,6 +29,11 @@ struct BoundaryCounts {
   double precision() const {
     return detected_boundaries ? double(detected_near_truth) / detected_boundaries : 0.0;
   }
+  // Harmonic mean of recall and precision; 0 when both are 0.
+  double f1() const {
+    const double r = recall(), p = precision();
+    return r + p > 0.0 ? 2.0 * r * p / (r + p) : 0.0;
+  }
   BoundaryCounts& operator+=(const BoundaryCounts& o) {
     truth_boundaries += o.truth_boundaries;
     truth_recalled += o.truth_recalled;

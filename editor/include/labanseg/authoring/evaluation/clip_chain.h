@@ -66,7 +66,9 @@ std::string clip_label(const std::string& path);
 
 // Chains `clips` (at least one; labels from clip_label(Take::source)). Throws InputError
 // naming the clip ("CLIP: skeleton differs from FIRST: ...") when a clip's skeleton differs
-// from the first's (joint count, names, parents, rest offsets beyond 1e-6 m), when a clip
+// from the first's (joint count, names, parents, rest offsets beyond 1e-6 m, except
+// of joints whose translation is animated by position channels in both and of End Sites,
+// which keep the first clip's offset), when a clip
 // has no frames, or when its rate differs and options.resample is false; InputError for
 // options out of range (negative lengths, min_hold_s > max_hold_s, more than 60 s of hold or
 // transition, or a chain over 2^24 frames).

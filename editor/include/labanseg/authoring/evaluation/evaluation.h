@@ -33,8 +33,10 @@ struct MethodContext {
 
 // Loads a take (load_take, detected roles, make_body_tracks) and its truth files. An empty
 // `behaviours_csv` (or "-") means none. Throws InputError from the readers.
+// An empty `truth_csv` (or "-") means no motion truth (a take with behaviour truth only).
+// `roles_json` (optional) is a role map (take_roles.h) applied before detection.
 EvalTake load_eval_take(const std::string& take_path, const std::string& truth_csv,
-                        const std::string& behaviours_csv = "");
+                        const std::string& behaviours_csv = "", const std::string& roles_json = "");
 
 // Truth spans grouped by annotator (files without an annotator column give one group), in
 // order of first appearance.
@@ -58,6 +60,9 @@ struct TakeEvaluation {
   int manual_spans = 0;
   int annotators = 0;
   MatchCounts counts;
+  // The motion truth scored by boundaries (boundary_metrics.h): every segment's start and end
+  // against every span's, within the tolerance (boundary F1 beside Eq. 3).
+  BoundaryCounts boundary;
   bool has_behaviours = false;
   BoundaryCounts behaviour;
 };
@@ -67,6 +72,7 @@ struct MethodEvaluation {
   MethodParams params;
   MatchCounts counts;  // summed over takes and annotators
   int segments = 0;    // automatic segments over all takes
+  BoundaryCounts boundary;  // motion-truth boundaries, summed over takes
   bool has_behaviours = false;
   BoundaryCounts behaviour;  // summed over the takes that have behaviour truth
   // Pair AUC over every candidate pair of every take (pooled): does the method's score predict

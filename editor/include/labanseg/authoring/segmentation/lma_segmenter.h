@@ -25,6 +25,11 @@ struct LmaOptions {
   // Pruned search: frames where the end effector's speed is a local minimum below this
   // (body units per second) are the candidate boundaries [4.2].
   double pruned_speed_threshold = 1.5;
+  // When > 0 the threshold is calibrated on the take instead: this fraction of the limb's
+  // 95th-percentile end-effector speed over the take (limb_speed_scale()), so that a take
+  // captured at another scale, rate or vigour gets the same share of its pauses as boundaries
+  // (issue 19: absolute thresholds fitted to one take did not transfer).
+  double pruned_speed_fraction = 0.0;
   double speed_sigma_s = 0.05;             // smoothing of that speed before taking minima
   EnsembleStandardization standardization = EnsembleStandardization::kModelDefault;
   // Pruned search only: when > 0, the Effort of the windows [m - W, m - 1] and [m + 1, m + W]
@@ -87,6 +92,14 @@ void prepare_limb_bank(const EffortModel& model, const std::vector<LimbFrame>& f
 // below options.pruned_speed_threshold, the first and last frames, the frames beside each of
 // options.gaps (none inside one). Sorted, distinct.
 std::vector<int> pruned_boundaries(const std::vector<LimbFrame>& frames, const LmaOptions& options);
+
+// The 95th percentile of `speed` (0 for an empty signal): the scale calibrated thresholds are
+// fractions of.
+double limb_speed_scale(const std::vector<double>& speed);
+
+// The pruned search's speed threshold for a limb whose speed is `speed` (body units/s):
+// options.pruned_speed_threshold, or the calibrated one when options.pruned_speed_fraction > 0.
+double pruned_threshold(const std::vector<double>& speed, const LmaOptions& options);
 
 // Fills options.feature_cache with the raw range features the pruned analysis of this track
 // with these options would read (candidates and Effort windows), without running the nets:

@@ -25,6 +25,11 @@
 //   body_depth       depth over the whole body's speed (body_speed: per frame the fastest end
 //                    effector of the take's limbs or the pelvis' world speed): an animator cuts
 //                    where the whole body pauses, not where one limb does.
+//   length           -(ln(L / L0))^2, L the candidate's length and L0 the prior's typical
+//                    motion length (a log-normal prior learned from truth: `lma`'s
+//                    length_prior_s); after z-scoring only L0 matters. compute_pair_terms()
+//                    leaves it 0: it depends on a parameter, so the method fills it
+//                    (length_term()).
 // A term whose inputs are missing (no Effort windows, no ensemble) is 0 for every candidate.
 #pragma once
 
@@ -45,6 +50,7 @@ enum class PairTerm {
   kLabelAgreement,
   kDeviation,
   kBodyDepth,
+  kLength,
   kCount
 };
 constexpr int kPairTermCount = static_cast<int>(PairTerm::kCount);
@@ -82,6 +88,9 @@ PairTerms compute_pair_terms(const PairTermInput& input);
 
 // The single terms, for tests and for callers with their own signals.
 double depth_term(const std::vector<double>& speed, int a, int b);
+// The length term of a candidate [a, b] (30 Hz frames, inclusive) for a prior typical length
+// of `typical_s` seconds (> 0).
+double length_term(int a, int b, double typical_s);
 double single_term(const std::vector<double>& speed, int a, int b);
 double posture_term(const std::vector<LimbFrame>& frames, int a, int b);
 // C(m) for every boundary frame: |before - after|_1 (NaN when either window is missing).

@@ -1,0 +1,290 @@
+#!/usr/bin/env python3
+"""Builds the benchmark suite, tunes every method leave-one-source-out and writes docs/benchmark.md.
+
+Run through docs/make_benchmark.sh (from the repository root, data paths repository-relative).
+Every number in the report comes from a `labanseg tune` or `labanseg eval` run of this script;
+nothing is typed in by hand.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+METHODS = ["lma", "lma-paper", "velocity", "kcs", "pca", "grid", "random"]
+
+# Ablation rows: lma with one change of issue 19 on or off. NAME -> (start parameters, what it is).
+# Parameters a variant sets that the tuner does not move stay where the variant puts them.
+# "length_prior_s": "learned" is replaced per fold by the geometric mean length of the tuning
+# sources' truth spans (learned_length_s).
+VARIANTS = [
+    ("lma", {}, "shipped `lma` (defaults of this commit)"),
+    ("lma_calibrated", {"pruned_speed_fraction": 0.3, "min_peak_speed": 0, "min_peak_fraction": 0.3},
+     "thresholds calibrated on the take (fractions of its 95th-percentile speeds)"),
+    ("lma_length_prior", {"w_length": 1, "length_prior_s": "learned", "max_length_s": 6},
+     "length prior learned from truth, candidates up to 6 s"),
+    ("lma_calibrated_length", {"pruned_speed_fraction": 0.3, "min_peak_speed": 0, "min_peak_fraction": 0.3,
+                               "w_length": 1, "length_prior_s": "learned", "max_length_s": 6},
+     "both"),
+]
+
+TOLERANCE_S = 0.5
+START = time.time()
+
+
+def log(message):
+    print("[%4d s] %s" % (time.time() - START, message), file=sys.stderr, flush=True)
+
+
+def run(args, stdout=None):
+    """Runs a command; on failure prints its stderr and stops the benchmark."""
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        sys.stderr.write("command failed (%d): %s\n%s" % (p.returncode, " ".join(args), p.stderr))
+        raise SystemExit(1)
+    if stdout:
+        with open(stdout, "w") as f:
+            f.write(p.stdout)
+    return p.stdout
+
+
+def rel(path):
+    return os.path.relpath(path)
+
+
+# ---------------------------------------------------------------------------------------------
+# 1. The suite: sources of takes with truth.
+
+def perform_clips(data):
+    """perform-effort clips by action, sorted by name."""
+    folder = os.path.join(data, "perform-effort")
+    by_action = {}
+    for name in sorted(os.listdir(folder)):
+        if name.endswith(".bvh"):
+            by_action.setdefault(name.split("_")[0], []).append(os.path.join(folder, name))
+    return by_action
+
+
+def bandai_chains_clips(data):
+    """One chain per style: its bow, bye, byebye, guide and first walk in a seeded order, plus one
+    chain of respond and the two calls (normal style only): 16 chains, every clip a motion."""
+    folder = os.path.join(data, "bandai1")
+    styles = sorted({n.split("_")[2] for n in os.listdir(folder) if n.startswith("dataset-1_bow_")})
+    rng = random.Random(19)
+    chains = []
+    for style in styles:
+        clips = [os.path.join(folder, "dataset-1_%s_%s_001.bvh" % (c, style))
+                 for c in ("bow", "bye", "byebye", "guide", "walk")]
+        rng.shuffle(clips)
+        chains.append((style, clips))
+    chains.append(("respond_call", [os.path.join(folder, n) for n in (
+        "dataset-1_call_normal_001.bvh", "dataset-1_respond_normal_001.bvh", "dataset-1_call_normal_002.bvh")]))
+    return chains
+
+
+def build_suite(bin_path, data, work):
+    """Trains the benchmark's Effort model and writes the chains and work/suite.json."""
+    by_action = perform_clips(data)
+    # The Effort model never sees a chained clip: it is trained on the odd-numbered clips of every
+    # action, and the PERFORM chains are made of the even-numbered ones.
+    corpus = os.path.join(work, "corpus")
+    os.makedirs(corpus, exist_ok=True)
+    for clips in by_action.values():
+        for c in clips[1::2]:
+            os.symlink(os.path.abspath(c), os.path.join(corpus, os.path.basename(c)))
+    log("training the benchmark's Effort model on %d clips" % len(os.listdir(corpus)))
+    t0 = time.time()
+    model = os.path.join(work, "benchmark.lsm")
+    run([bin_path, "train", "--corpus", corpus, "--out", model, "--restarts", "2", "--threads", "2", "--quiet"])
+    train_s = time.time() - t0
+
+    chains = os.path.join(work, "chains")
+    os.makedirs(chains, exist_ok=True)
+
+    def chain(name, clips, seed, flow):
+        out = os.path.join(chains, name + ".bvh")
+        truth = os.path.join(chains, name + ".csv")
+        extra = ["--min-hold", "0", "--max-hold", "0", "--transition", "0.2"] if flow else []
+        run([bin_path, "chain"] + clips + ["--out", out, "--truth", truth, "--seed", str(seed), "--quiet"] + extra)
+        return {"take": os.path.relpath(out, work), "truth": os.path.relpath(truth, work)}
+
+    log("chains")
+    perform = []
+    for i, (action, clips) in enumerate(sorted(by_action.items())):
+        chained = clips[0::2][:16]
+        perform.append(chain("perform_%s_holds" % action, chained, i + 1, False))
+        perform.append(chain("perform_%s_flow" % action, chained, i + 1, True))
+    bandai = [chain("bandai_%s" % name, clips, i + 1, True) for i, (name, clips) in enumerate(bandai_chains_clips(data))]
+
+    def data_path(*parts):
+        return os.path.relpath(os.path.join(data, *parts), work)
+
+    suite = {"version": 1, "sources": [
+        {"name": "perform", "description": "PERFORM chains: 16 clips of one action each, 5 actions, with idle holds "
+         "(0.3-1.5 s, 0.5 s transitions) and flowing (0.2 s transitions, no holds)", "takes": perform},
+        {"name": "bandai", "description": "Bandai-Namco chains: one per style (bow, bye, byebye, guide, walk in a "
+         "seeded order) and respond+call, flowing (0.2 s transitions, no holds)", "takes": bandai},
+        {"name": "cmu86", "description": "CMU 86_01 against the hand-made motion spans 86_01.motions.csv",
+         "takes": [{"take": data_path("cmu86", "86_01.amc"), "truth": data_path("cmu86", "86_01.motions.csv")}]},
+        {"name": "synthetic", "description": "the embedded synthetic sample (procedural character, exact spans)",
+         "takes": [{"take": os.path.relpath("assets/takes/sample.bvh", work),
+                    "truth": os.path.relpath("assets/takes/sample.truth.csv", work)}]},
+        {"name": "behaviours", "tuned": False, "description": "CMU 86_01 and 13_29 behaviour truth (boundary "
+         "recall and precision only; never tuned on)",
+         "takes": [{"take": data_path("cmu86", "86_01.amc"), "behaviours": data_path("cmu86", "86_01.behaviours.csv")},
+                   {"take": data_path("cmu13", "13_29.amc"), "behaviours": data_path("cmu13", "13_29.behaviours.csv")}]},
+    ]}
+    path = os.path.join(work, "suite.json")
+    with open(path, "w") as f:
+        json.dump(suite, f, indent=1)
+    return path, model, train_s, suite
+
+
+def learned_length_s(bin_path, work, suite, sources):
+    """The geometric mean length (s) of the truth spans of `sources`: the length prior's typical
+    length, learned from the tuning sources only."""
+    import math
+    logs = []
+    for s in suite["sources"]:
+        if s["name"] not in sources:
+            continue
+        for t in s["takes"]:
+            take = os.path.join(work, t["take"])
+            fps = json.loads(run([bin_path, "info", take, "--json"]))["fps"]
+            with open(os.path.join(work, t["truth"])) as f:
+                header = f.readline().strip().split(",")
+                for line in f:
+                    row = dict(zip(header, line.strip().split(",")))
+                    length = (int(row["end_frame"]) - int(row["start_frame"]) + 1) / fps
+                    logs.append(math.log(length))
+    return round(math.exp(sum(logs) / len(logs)), 3)
+
+
+# ---------------------------------------------------------------------------------------------
+# 2. Tuning and evaluation jobs.
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    jobs = int(os.environ.get("JOBS", "2"))
+    evals = os.environ.get("MAX_EVALUATIONS", "60")
+    work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="labanseg-benchmark-")
+    os.makedirs(work, exist_ok=True)
+    try:
+        report(a, jobs, evals, work)
+    finally:
+        if os.environ.get("KEEP_WORK", "0") != "1" and not os.environ.get("WORK"):
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def report(a, jobs, evals, work):
+    suite_path, model, train_s, suite = build_suite(a.bin, a.data, work)
+    tuned_sources = [s["name"] for s in suite["sources"] if s.get("tuned", True)]
+    all_sources = [s["name"] for s in suite["sources"]]
+    params_dir = os.path.join(work, "params")
+    evals_dir = os.path.join(work, "evals")
+    os.makedirs(params_dir, exist_ok=True)
+    os.makedirs(evals_dir, exist_ok=True)
+    base = ["--suite", suite_path, "--model", model, "--threads", "1", "--tolerance", str(TOLERANCE_S)]
+
+    rows = [(m, m, {}, "") for m in METHODS if m != "lma"] + [(n, "lma", p, d) for n, p, d in VARIANTS]
+    learned = {fold: learned_length_s(a.bin, work, suite, [s for s in tuned_sources if s != fold])
+               for fold in tuned_sources}
+    learned["all"] = learned_length_s(a.bin, work, suite, tuned_sources)
+    log("length prior learned per fold: " + ", ".join("%s %.2f s" % kv for kv in sorted(learned.items())))
+    start_files = {}
+    for name, method, params, _ in rows:
+        for fold in tuned_sources + ["all"]:
+            start_files[(name, fold)] = os.path.join(params_dir, "%s.%s.start.json" % (name, fold))
+            with open(start_files[(name, fold)], "w") as f:
+                json.dump({"method": method, "params": {k: (learned[fold] if v == "learned" else v)
+                                                        for k, v in params.items()}}, f)
+
+    # Tunes: every row on every fold (all tuned sources but one) and on all of them (the shipped
+    # defaults); velocity also on each source alone (the oracle the issue compares against).
+    tunes = []
+    for name, method, _, _ in rows:
+        for fold in tuned_sources + ["all"]:
+            tunes.append((name, method, fold, ["--hold-out", fold] if fold != "all" else []))
+    for fold in tuned_sources:
+        tunes.append(("velocity", "velocity", "oracle_" + fold, ["--source", fold]))
+    tune_time = {}
+    start_files_folds = set(tuned_sources + ["all"])
+
+    def tune(job):
+        name, method, fold, select = job
+        out = os.path.join(params_dir, "%s.%s.json" % (name, fold))
+        t0 = time.time()
+        start = start_files[(name, fold if fold in start_files_folds else "all")]
+        run([a.bin, "tune", "--method", method, "--params", start, "--out", out,
+             "--max-evaluations", evals] + base + select)
+        tune_time[(name, fold)] = time.time() - t0
+        return job
+
+    log("%d tunes, %d at a time, budget %s evaluations each" % (len(tunes), jobs, evals))
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        for k, job in enumerate(pool.map(tune, tunes)):
+            log("tuned %d/%d: %s on %s (%.0f s)" % (k + 1, len(tunes), job[0], job[2], tune_time[(job[0], job[2])]))
+
+    # Evaluations: each row's fold parameters on the source held out of that fold; the shipped
+    # defaults (no parameters) and the all-sources tuning on every source; the velocity oracle.
+    evaluations = []
+    for name, method, _, _ in rows:
+        for src in tuned_sources:
+            evaluations.append((name, method, "heldout", src, os.path.join(params_dir, "%s.%s.json" % (name, src))))
+        for src in all_sources:
+            evaluations.append((name, method, "defaults", src, None))
+            evaluations.append((name, method, "all", src, os.path.join(params_dir, "%s.all.json" % name)))
+    for src in tuned_sources:
+        evaluations.append(("velocity", "velocity", "oracle", src, os.path.join(params_dir, "velocity.oracle_%s.json" % src)))
+
+    def evaluate(job):
+        name, method, kind, src, params = job
+        out = os.path.join(evals_dir, "%s.%s.%s.json" % (name, kind, src))
+        run([a.bin, "eval", "--source", src, "--method", method, "--json"] + base +
+            (["--params", params] if params else []), stdout=out)
+        return job
+
+    log("%d evaluations" % len(evaluations))
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        list(pool.map(evaluate, evaluations))
+
+    # Pictures: held-out similarity per method on each source (score_chart), heatmaps of lma.
+    log("pictures")
+    for src in tuned_sources:
+        files = [os.path.join(params_dir, "%s.%s.json" % (m, src)) for m in METHODS]
+        run([a.bin, "eval", "--source", src, "--chart", "docs/benchmark_%s.png" % src] + base + ["--params"] + files)
+    # The picture titles name the take as given: the chain by its name inside the work folder,
+    # 86_01 repository-relative.
+    bandai = next(s for s in suite["sources"] if s["name"] == "bandai")["takes"][0]
+    for tag, take, truth, cwd in (
+            ("cmu86", os.path.join(a.data, "cmu86", "86_01.amc"), os.path.join(a.data, "cmu86", "86_01.motions.csv"), "."),
+            ("bandai", bandai["take"], bandai["truth"], work)):
+        p = subprocess.run([a.bin, "segment", take, "--method", "lma", "--model", os.path.abspath(model), "--truth", truth,
+                            "--heatmap", os.path.abspath("docs/benchmark_heatmap_%s.png" % tag), "--out", os.devnull],
+                           cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if p.returncode != 0:
+            sys.stderr.write(p.stderr)
+            raise SystemExit(1)
+
+    import benchmark_format
+    text = benchmark_format.format_report(
+        suite=suite, rows=rows, methods=METHODS, tuned_sources=tuned_sources, evals_dir=evals_dir,
+        params_dir=params_dir, tune_time=tune_time, train_s=train_s, budget=evals, jobs=jobs,
+        total_s=time.time() - START, tolerance=TOLERANCE_S)
+    with open(a.out, "w") as f:
+        f.write(text)
+    log("wrote %s" % a.out)
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    main()
