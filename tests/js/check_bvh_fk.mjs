@@ -7,6 +7,11 @@
 // matched by name; three.js names every End Site "ENDSITE", ours is "<parent>_end", so End
 // Sites are matched through their parent. labanseg may have scaled centimetres to metres: the
 // scale is recovered from the rest offsets and must be exactly 1 or 0.01.
+// Position channels: three.js ADDS them to the OFFSET; labanseg (like Blender, checked by
+// tests/blender/bvh_fk_check.py) takes them as the joint's translation, REPLACING the OFFSET,
+// except for a non-root joint whose position channels are 0 on every frame (it keeps its
+// OFFSET). The check applies that rule to three.js' tracks (track - OFFSET = the channels), so
+// three.js still parses the file independently and the rule is stated once, here.
 // Passes when every compared position agrees within 1e-4 of the skeleton's size (the diagonal
 // of its rest pose's bounding box). Prints the largest error seen.
 //
@@ -125,7 +130,18 @@ function checkClip(THREE, BVHLoader, tool, file) {
     if (position.times.length !== ours.frame_count) {
       fail(`${label}: three.js has ${position.times.length} frames, labanseg ${ours.frame_count}`);
     }
-    animated.push({ bone, position, quaternion });
+    // The rule above: subtract the OFFSET from a joint's track when its channels replace it.
+    const joint = ours.joints[ourIndex.get(names.get(bone))];
+    const offset = bone.position.clone();
+    let replace = false;
+    if (joint.position_channels) {
+      replace = joint.parent < 0;
+      for (let k = 0; k < position.values.length && !replace; ++k) {
+        const o = offset.getComponent(k % 3);  // tracks are float32: compare within 1e-6
+        replace = Math.abs(position.values[k] - o) > 1e-6 * Math.max(1, Math.abs(o));
+      }
+    }
+    animated.push({ bone, position, quaternion, offset: replace ? offset : null });
   }
   const times = animated[0].position.times;
   for (let f = 0; f < ours.frame_count; ++f) {
@@ -139,8 +155,9 @@ function checkClip(THREE, BVHLoader, tool, file) {
   let worst = '';
   const q = new THREE.Vector3();
   for (let f = 0; f < ours.frame_count; ++f) {
-    for (const { bone, position, quaternion } of animated) {
+    for (const { bone, position, quaternion, offset } of animated) {
       bone.position.fromArray(position.values, f * 3);
+      if (offset) bone.position.sub(offset);
       bone.quaternion.fromArray(quaternion.values, f * 4);
     }
     root.updateMatrixWorld(true);

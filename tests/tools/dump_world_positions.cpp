@@ -4,7 +4,8 @@
 // Usage: dump_world_positions TAKE
 // Output (stdout, one JSON object):
 //   {"source", "fps", "frame_count", "notes": [...],
-//    "joints": [{"name", "parent" (index or -1), "channels" (count), "rest_translation": [x,y,z]}],
+//    "joints": [{"name", "parent" (index or -1), "channels" (count), "position_channels" (bool),
+//                "rest_translation": [x,y,z]}],
 //    "positions": [x, y, z, ...]}   metres, frame-major: (frame * joint_count + joint) * 3
 // Exit code 0 on success; 1 with a one-line error on stderr when the take cannot be read.
 #include <cstdio>
@@ -32,9 +33,16 @@ int main(int argc, char** argv) {
     nlohmann::json joints = nlohmann::json::array();
     for (const labanseg::Joint& joint : take.skeleton.joints) {
       const Eigen::Vector3d& t = joint.rest_translation;
+      bool position_channels = false;
+      for (const labanseg::Channel c : joint.channels) {
+        position_channels = position_channels || c == labanseg::Channel::kXposition ||
+                            c == labanseg::Channel::kYposition ||
+                            c == labanseg::Channel::kZposition;
+      }
       joints.push_back({{"name", joint.name},
                         {"parent", joint.parent},
                         {"channels", joint.channels.size()},
+                        {"position_channels", position_channels},
                         {"rest_translation", {t.x(), t.y(), t.z()}}});
     }
     out["joints"] = joints;

@@ -161,6 +161,61 @@ TEST_CASE("a perform-effort clip: hierarchy, channel order, metres and the first
   CHECK(root.rotation.angularDistance(want) < 1e-9);
 }
 
+TEST_CASE("Bandai-Namco BVH: position channels replace the OFFSET, so bones keep their length") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  namespace fs = std::filesystem;
+  std::vector<std::string> paths;
+  for (const auto& entry : fs::directory_iterator(test::data_path("bandai1"))) {
+    if (entry.path().extension() == ".bvh") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  REQUIRE(paths.size() == 98);
+  for (const std::string& path : paths) {
+    INFO(path);
+    const Take take = load_bvh(path);
+    CHECK(take.fps == 30.0);
+    REQUIRE(take.notes.size() == 1);  // centimetres; no fallback note
+    CHECK(take.notes[0].find("centimetres") != std::string::npos);
+    // Every bone (joint to parent) is as long as its OFFSET on every frame, not twice it; Hips
+    // (under the all-zero joint_Root) carries the body's translation and is left out.
+    const WorldTracks world = forward_kinematics(take);
+    double worst = 0.0;
+    for (int j = 0; j < take.skeleton.joint_count(); ++j) {
+      const Joint& joint = take.skeleton.joints[static_cast<std::size_t>(j)];
+      if (joint.parent < 0 || joint.name == "Hips") continue;
+      const double rest = joint.rest_translation.norm();
+      for (int f = 0; f < take.frame_count; ++f) {
+        const double length =
+            (world.position_at(f, j) - world.position_at(f, joint.parent)).norm();
+        worst = std::max(worst, std::fabs(length - rest));
+      }
+    }
+    CHECK(worst < 1e-6);
+  }
+  // dataset-1_bow_normal_001: the forearm (UpperArm_L -> LowerArm_L, OFFSET 24.3286 cm) and world
+  // heads from Blender 3.4's BVH importer (scale 0.01, Z-up turned back to Y-up: (x, z, -y)),
+  // frames 1 and 70 as Blender numbers them (file rows 1 and 70).
+  const Take take = load_bvh(test::data_path("bandai1/dataset-1_bow_normal_001.bvh"));
+  CHECK(take.frame_count == 138);
+  for (int f : {0, 69}) {
+    CHECK((world(take, f, "LowerArm_L") - world(take, f, "UpperArm_L")).norm() ==
+          doctest::Approx(0.243286).epsilon(1e-6));
+  }
+  const double tolerance = 2e-6;  // metres: Blender printed 6 decimals and works in float32
+  check_near(world(take, 0, "Hips"), {0.000408, 0.939915, 0.000640}, tolerance);
+  check_near(world(take, 0, "UpperArm_L"), {0.099354, 1.311511, -0.011412}, tolerance);
+  check_near(world(take, 0, "LowerArm_L"), {0.153507, 1.074334, -0.012948}, tolerance);
+  check_near(world(take, 0, "Hand_L"), {0.232576, 0.875487, 0.049498}, tolerance);
+  check_near(world(take, 0, "Head"), {-0.002878, 1.413400, -0.036697}, tolerance);
+  check_near(world(take, 0, "Foot_R"), {-0.001680, 0.122139, -0.072908}, tolerance);
+  check_near(world(take, 69, "Hips"), {0.029695, 0.929748, -0.066517}, tolerance);
+  check_near(world(take, 69, "UpperArm_L"), {0.102618, 1.221570, 0.167379}, tolerance);
+  check_near(world(take, 69, "LowerArm_L"), {0.287169, 1.085174, 0.086602}, tolerance);
+  check_near(world(take, 69, "Hand_L"), {0.106443, 0.954724, 0.090161}, tolerance);
+  check_near(world(take, 69, "Head"), {-0.010750, 1.281025, 0.236130}, tolerance);
+  check_near(world(take, 69, "Foot_R"), {-0.001881, 0.120512, -0.073087}, tolerance);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Hand-made fixtures with known world positions (metres)
 // ---------------------------------------------------------------------------------------------
@@ -208,18 +263,59 @@ TEST_CASE("channel orders other than ZXY, rotations listed before positions, a 1
   check_near(world(take, 2, "Q_end"), {5, 2, 1});
 }
 
-TEST_CASE("a 6-channel child joint: its position channels add to its OFFSET") {
+TEST_CASE("a 6-channel child joint: its position channels replace its OFFSET") {
   const Take take = load_bvh(fixture("good_six_channel_child.bvh"));
   REQUIRE(take.skeleton.joint_count() == 3);
   CHECK(take.skeleton.joints[1].channels.size() == 6);
-  check_near(world(take, 0, "Prop_end"), {0, 1, 1});
-  // Frame 2: Prop at (0,1,0) + (1,2,3), turned Y 90: end = (1,3,3) + Ry90 (0,0,1) = (2,3,3).
-  check_near(world(take, 1, "Prop"), {1, 3, 3});
-  check_near(world(take, 1, "Prop_end"), {2, 3, 3});
-  // Frame 3: Hips Z 90; Prop at Rz90 ((0,1,0) + (1,0,0)) = (-1,1,0), turned X 90:
+  check_near(take.skeleton.joints[1].rest_translation, {0, 1, 0});
+  // Frame 1: Prop's channels are (0,0,0) and not 0 on every frame: Prop sits at the origin.
+  check_near(world(take, 0, "Prop"), {0, 0, 0});
+  check_near(world(take, 0, "Prop_end"), {0, 0, 1});
+  // Frame 2: Prop at (1,2,3) (not (0,1,0) + (1,2,3)), turned Y 90: end = Prop + Ry90 (0,0,1).
+  check_near(world(take, 1, "Prop"), {1, 2, 3});
+  check_near(world(take, 1, "Prop_end"), {2, 2, 3});
+  // Frame 3: Hips Z 90; Prop at Rz90 (1,0,0) = (0,1,0), turned X 90:
   //   end = Prop + Rz90 Rx90 (0,0,1) = Prop + (1,0,0).
-  check_near(world(take, 2, "Prop"), {-1, 1, 0});
-  check_near(world(take, 2, "Prop_end"), {0, 1, 0});
+  check_near(world(take, 2, "Prop"), {0, 1, 0});
+  check_near(world(take, 2, "Prop_end"), {1, 1, 0});
+  CHECK(take.notes.size() == 1);  // the unit note only: no fallback
+}
+
+TEST_CASE("non-root position channels equal to the OFFSET on every frame keep bones their length") {
+  // Bandai-Namco style: every joint has 6 channels and writes its OFFSET into them.
+  const Take take = parse_bvh(
+      "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation "
+      "Xrotation Yrotation\nJOINT B\n{\nOFFSET 0 2 0\nCHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: 2\n"
+      "Frame Time: 0.1\n0 0 0 0 0 0 0 2 0 0 0 0\n5 0 0 0 0 0 0 2 0 90 0 0\n",
+      "six.bvh");
+  check_near(world(take, 0, "B"), {0, 2, 0});  // not (0, 4, 0)
+  check_near(world(take, 0, "B_end"), {0, 3, 0});
+  check_near(world(take, 1, "A"), {5, 0, 0});
+  check_near(world(take, 1, "B"), {5, 2, 0});
+  check_near(world(take, 1, "B_end"), {4, 2, 0});  // B turned Z 90: (0,1,0) -> (-1,0,0)
+  CHECK(take.notes.size() == 1);
+}
+
+TEST_CASE("fallback: non-root position channels 0 on every frame keep a non-zero OFFSET, noted") {
+  const std::string text =
+      "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation "
+      "Xrotation Yrotation\nJOINT B\n{\nOFFSET 0 2 0\nCHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: 2\n"
+      "Frame Time: 0.1\n0 0 0 0 0 0 0 0 0 0 0 0\n1 0 0 0 0 0 0 0 0 90 0 0\n";
+  const Take take = parse_bvh(text, "zeros.bvh");
+  check_near(world(take, 0, "B"), {0, 2, 0});
+  check_near(world(take, 1, "B"), {1, 2, 0});
+  check_near(world(take, 1, "B_end"), {0, 2, 0});
+  REQUIRE(take.notes.size() == 2);
+  CHECK(take.notes[1].find("'B'") != std::string::npos);
+  CHECK(take.notes[1].find("OFFSET is kept") != std::string::npos);
+  // The root has no fallback: its position channels replace its OFFSET even when all 0.
+  std::string moved_root = text;
+  const std::string zero_offset = "ROOT A\n{\nOFFSET 0 0 0";
+  moved_root.replace(moved_root.find(zero_offset), zero_offset.size(), "ROOT A\n{\nOFFSET 7 0 0");
+  const Take root = parse_bvh(moved_root, "root.bvh");
+  check_near(world(root, 0, "A"), {0, 0, 0});
 }
 
 TEST_CASE("two ROOTs are two root joints; an End Site directly under a root") {
@@ -233,14 +329,16 @@ TEST_CASE("two ROOTs are two root joints; an End Site directly under a root") {
   CHECK(names == std::vector<std::string>{"Left", "LeftTip", "LeftTip_end", "Right", "Right_end"});
   CHECK(parents == std::vector<int>{-1, 0, 1, -1, 3});
   CHECK(take.fps == 120.0);  // Frame Time 0.0083333
-  check_near(world(take, 0, "Left"), {1, 0, 0});
-  check_near(world(take, 0, "LeftTip_end"), {1, 2, 0});
-  check_near(world(take, 0, "Right_end"), {0, 0, 0});
-  // Frame 2: Left moved by (0,0,2), LeftTip X 90; Right moved by (0,3,0), turned Y 90.
-  check_near(world(take, 1, "Left"), {1, 0, 2});
-  check_near(world(take, 1, "LeftTip_end"), {1, 1, 3});
-  check_near(world(take, 1, "Right"), {-1, 3, 0});
-  check_near(world(take, 1, "Right_end"), {-1, 3, -1});
+  // Each root's position channels replace its OFFSET ((1,0,0) and (-1,0,0), kept as rest).
+  check_near(take.skeleton.joints[0].rest_translation, {1, 0, 0});
+  check_near(world(take, 0, "Left"), {0, 0, 0});
+  check_near(world(take, 0, "LeftTip_end"), {0, 2, 0});
+  check_near(world(take, 0, "Right_end"), {1, 0, 0});
+  // Frame 2: Left at (0,0,2), LeftTip X 90; Right at (0,3,0), turned Y 90.
+  check_near(world(take, 1, "Left"), {0, 0, 2});
+  check_near(world(take, 1, "LeftTip_end"), {0, 1, 3});
+  check_near(world(take, 1, "Right"), {0, 3, 0});
+  check_near(world(take, 1, "Right_end"), {0, 3, -1});
 }
 
 TEST_CASE("CRLF, tabs, scientific notation; a skeleton taller than 10 units is read as cm") {

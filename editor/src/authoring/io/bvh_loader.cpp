@@ -31,12 +31,20 @@ namespace {
 // [SECTION] Limits and conventions
 // ---------------------------------------------------------------------------------------------
 //
-// Local transform of a joint on a frame (the rule three.js' BVHLoader uses, so the forward
-// kinematics check in tests/js compares like with like):
-//   translation = (OFFSET + (Xposition, Yposition, Zposition)) * unit_scale
-//     position channels a joint lacks count as 0; they ADD to the offset, for the root as for
-//     any other joint (some tools replace the root's offset instead; the two agree whenever the
-//     root OFFSET is zero, as in nearly every file).
+// Local transform of a joint on a frame:
+//   translation = (Xposition, Yposition, Zposition) * unit_scale when the joint has position
+//     channels (one it lacks counts as 0), for the root as for any other joint: the position
+//     channels are the joint's local translation and REPLACE its OFFSET;
+//   translation = OFFSET * unit_scale when it has none.
+//   Why replace: files that put 6 channels on every joint (Bandai-Namco's dataset, MotionBuilder
+//   exports) write each joint's position channels equal to its OFFSET on every frame, and
+//   Blender's BVH importer (io_anim_bvh: location = channels - rest head) reads them as the
+//   translation; adding them to the OFFSET, as three.js' BVHLoader does, makes every bone twice
+//   its length. The two rules agree for the usual file (only the root has position channels and
+//   its OFFSET is zero). Checked against Blender by tests/blender/bvh_fk_check.py.
+//   Fallback: a non-root joint whose position channels are 0 on every frame while its OFFSET is
+//   not keeps its OFFSET (such a file means "no translation beyond the offset"; replacing would
+//   collapse the bone), and Take::notes says which joints were read so.
 //   rotation = R(c1) * R(c2) * R(c3) for rotation channels listed c1 c2 c3 (intrinsic Euler
 //     angles in degrees, in file order; position channels in between are ignored for the order).
 // End Sites become joints "<parent>_end" (suffixed _2, _3... when a parent has several) with no
@@ -582,6 +590,15 @@ void Parser::parse_motion(Take& take, double scale) {
       static_cast<std::int64_t>(lex_.remaining_bytes()) / (2 * value_count_) + 1;
   take.local.reserve(static_cast<std::size_t>(std::min(frames, room)) * n);
   std::vector<double> row(static_cast<std::size_t>(value_count_));
+  // Per joint: has position channels; some position value is not 0 (see the fallback above).
+  std::vector<char> has_position(n, 0);
+  std::vector<char> moved(n, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    for (const Channel c : joints_[j].channels) {
+      has_position[j] = has_position[j] || c == Channel::kXposition ||
+                        c == Channel::kYposition || c == Channel::kZposition;
+    }
+  }
   std::int64_t rows = 0;
   std::int64_t last_row_line = time_value.line;
   while (true) {
@@ -613,22 +630,27 @@ void Parser::parse_motion(Take& take, double scale) {
       fail(line, "frame " + std::to_string(rows + 1) + " has " + std::to_string(count) +
                      " values, expected " + std::to_string(value_count_) + " (one per channel)");
     }
-    for (const BvhJoint& joint : joints_) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const BvhJoint& joint = joints_[j];
       LocalTransform local;
-      Eigen::Vector3d position = joint.offset;
+      Eigen::Vector3d position =
+          has_position[j] ? Eigen::Vector3d::Zero() : Eigen::Vector3d(joint.offset);
       Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
       for (std::size_t c = 0; c < joint.channels.size(); ++c) {
         const double value = row[static_cast<std::size_t>(joint.first_value) + c];
         constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
         switch (joint.channels[c]) {
           case Channel::kXposition:
-            position.x() += value;
+            position.x() = value;
+            moved[j] = moved[j] || value != 0.0;
             break;
           case Channel::kYposition:
-            position.y() += value;
+            position.y() = value;
+            moved[j] = moved[j] || value != 0.0;
             break;
           case Channel::kZposition:
-            position.z() += value;
+            position.z() = value;
+            moved[j] = moved[j] || value != 0.0;
             break;
           case Channel::kXrotation:
             rotation =
@@ -658,6 +680,26 @@ void Parser::parse_motion(Take& take, double scale) {
                                     : std::string()));
   }
   take.frame_count = static_cast<int>(frames);
+
+  // Fallback: non-root position channels that are 0 throughout while the OFFSET is not.
+  std::string kept;
+  int kept_count = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const BvhJoint& joint = joints_[j];
+    if (joint.parent < 0 || !has_position[j] || moved[j] || joint.offset.isZero(0.0)) continue;
+    for (std::int64_t f = 0; f < frames; ++f) {
+      take.local[static_cast<std::size_t>(f) * n + j].translation = joint.offset * scale;
+    }
+    if (kept_count < 5) kept += (kept.empty() ? "'" : ", '") + joint.name + "'";
+    ++kept_count;
+  }
+  if (kept_count > 0) {
+    take.notes.push_back(
+        "BVH position channels of " + std::to_string(kept_count) + " non-root joint(s) (" + kept +
+        (kept_count > 5 ? ", ..." : "") +
+        ") are 0 on every frame while their OFFSET is not: their OFFSET is kept as the "
+        "translation (position channels otherwise replace the OFFSET)");
+  }
 }
 
 Take Parser::parse() {

@@ -230,9 +230,7 @@ class Writer {
         const LocalTransform& l = held[k];
         if (k > 0) out += ' ';
         if (node(j).positions) {
-          const Eigen::Vector3d p =
-              joint(j).parent < 0 ? l.translation
-                                  : Eigen::Vector3d(l.translation - joint(j).rest_translation);
+          const Eigen::Vector3d& p = l.translation;  // replaces the OFFSET (bvh_loader.h)
           append_number(out, p.x());
           out += ' ';
           append_number(out, p.y());

@@ -15,8 +15,13 @@ namespace labanseg {
 // - Joints in file order (parents first); every ROOT is a root (parent -1). End Sites become
 //   joints "<parent>_end" ("_end_2", ... for a second one) with no channels, so hand and foot
 //   tips have positions. Joint::channels lists the channels in file order.
-// - Local transform per native frame (the rule of three.js' BVHLoader, checked against it by
-//   tests/js): translation = OFFSET + position channels (added, for the root too);
+// - Local transform per native frame (the rule of Blender's BVH importer, checked against it by
+//   tests/blender/bvh_fk_check.py): a joint's position channels, when it has any, are its local
+//   translation and replace its OFFSET (root and non-root alike; a missing one counts as 0);
+//   a joint without them is translated by its OFFSET. Fallback: a non-root joint whose position
+//   channels are 0 on every frame while its OFFSET is not keeps the OFFSET (Take::notes says
+//   so). Adding the channels to the OFFSET (three.js) doubles every bone of files such as
+//   Bandai-Namco's, which write the OFFSET into every joint's position channels.
 //   rotation = R(c1) * R(c2) * R(c3) for rotation channels c1 c2 c3 in file order (intrinsic
 //   Euler angles, degrees in the file).
 // - Units: the file does not say. A rest skeleton spreading more than 10 units along its widest

@@ -4,10 +4,14 @@
 // - HIERARCHY in depth-first order from each root (several ROOTs when the take has several),
 //   children in skeleton order. OFFSETs are rest_translation in metres, except the root's,
 //   which is 0 0 0: a root's position channels hold its whole translation, so readers that add
-//   the channels to the OFFSET (three.js, parse_bvh) and readers that replace it agree.
+//   the channels to the OFFSET (three.js) and readers that replace it (parse_bvh, Blender)
+//   agree on the root.
 // - CHANNELS: a root has 6 (Xposition Yposition Zposition Zrotation Xrotation Yrotation); any
 //   other joint has 3 (Zrotation Xrotation Yrotation), or 6 when its translation ever differs
-//   from rest_translation by more than 1e-9 m (position channels are then the difference).
+//   from rest_translation by more than 1e-9 m; position channels are then the whole local
+//   translation, which replaces the OFFSET as parse_bvh and Blender read it (three.js adds
+//   them, so for such joints it disagrees). A joint whose translation is 0 on every frame while
+//   its rest_translation is not reads back with its OFFSET (parse_bvh's fallback).
 // - A joint with no children and no channels named "<parent>_end" (or "<parent>_end_N")
 //   becomes an End Site; any other childless joint gets a zero-length End Site, which a reader
 //   turns into an extra joint "<name>_end".
