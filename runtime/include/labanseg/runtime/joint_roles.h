@@ -57,11 +57,21 @@ struct RoleMap {
   bool assign(JointRole role, Span<const std::int32_t> joints);
 };
 
-// Detects roles from joint (or marker) names: CMU ASF (thorax, lhumerus, lradius, lwrist, ...),
-// common BVH names (LeftArm, LeftForeArm, LeftHand, Spine2, a `mixamorig:` or any `ns:`
-// prefix), and Plug-in Gait markers (STRN, CLAV, LSHO, LELB, LWRA/LWRB, ...). Matching ignores
-// case, underscores, dots and spaces. Roles already present in `inout` are kept (an explicit
-// map wins). Never fails: missing roles stay unmapped; check has_required().
-void detect_roles(Span<const std::string_view> joint_names, RoleMap& inout);
+// Detects roles from joint (or marker) names by naming family, not by a list of exact names:
+// a name is read as a side and a part after dropping a namespace ("mixamorig:", "Daniel:") and
+// one rig prefix ("mixamorig_", "Character1_", "Bip01 ", "DEF-", "J_Bip_"), ignoring case and
+// the separators '_', '.', '-', ' '. Sides: "_L"/".L"/"_l" at the end, "L_"/"l_"/"L " at the
+// start, "Left"/"Right" at either end, or a glued l/r before a limb part ("lhumerus", "LELB").
+// Parts have synonyms (upper arm: humerus/arm/upperarm; forearm: radius/forearm/lowerarm/elbow;
+// wrist/hand; thigh: femur/upleg/upperleg/thigh/hip; shin: tibia/leg/lowerleg/shin/calf/knee;
+// foot/ankle; the torso's thorax/spine2.../chest/neck/head/hips/pelvis/root) and Plug-in Gait
+// markers (STRN, CLAV, LSHO, LELB, LWRA+LWRB, LASI+LPSI, ...) average into a role. The full
+// rule and order of preference is at the top of joint_roles.cpp. Examples: CMU ASF lhumerus,
+// BVH LeftArm, Bandai UpperArm_L, Unreal upperarm_l, rigify upper_arm.L, HumanIK
+// Character1_LeftArm, Biped "Bip01 L UpperArm" all feed left_shoulder.
+// Roles already present in `inout` are kept (an explicit map wins). Missing roles stay
+// unmapped. Returns kOk when every required role is mapped afterwards, else kMissingRole
+// (the roles found are written either way). Allocates nothing.
+Status detect_roles(Span<const std::string_view> joint_names, RoleMap& inout);
 
 }  // namespace labanseg
