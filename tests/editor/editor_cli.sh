@@ -36,4 +36,20 @@ printf 'HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n' > "$scratch/bad.bvh"
 check_error "bad.bvh:" "$scratch/bad.bvh" --screenshot "$scratch/x.png"
 check_error "unknown option --frobnicate" --frobnicate
 check_error "--frames expects a number" --frames lots
-echo "editor_cli: 1 passed, 0 failed"
+# --roles: a take whose joint names no detector knows opens with a role file and fails without.
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+python3 - "$root/assets/takes/sample.bvh" "$scratch/renamed.bvh" "$scratch/roles.json" <<'PY'
+import json, re, sys
+text = open(sys.argv[1]).read()
+names = re.findall(r"(?:ROOT|JOINT)\s+(\S+)", text)
+new = {n: "J%02d" % i for i, n in enumerate(names)}
+open(sys.argv[2], "w").write(re.sub(r"((?:ROOT|JOINT)\s+)(\S+)", lambda m: m.group(1) + new[m.group(2)], text))
+roles = {"sternum": "Spine2", "head": "Head", "pelvis": "Hips", "left_shoulder": "LeftArm",
+         "left_elbow": "LeftForeArm", "left_wrist": "LeftHand", "right_shoulder": "RightArm",
+         "right_elbow": "RightForeArm", "right_wrist": "RightHand"}
+json.dump({k: new[v] for k, v in roles.items()}, open(sys.argv[3], "w"))
+PY
+xvfb "$editor" "$scratch/renamed.bvh" --roles "$scratch/roles.json" --screenshot "$scratch/roles.png" --frames 2 \
+  > "$scratch/out.txt" 2>&1 || { cat "$scratch/out.txt"; fail "--roles screenshot run"; }
+check_error "no joint found for role(s) sternum" "$scratch/renamed.bvh" --screenshot "$scratch/x.png"
+echo "editor_cli: 2 passed, 0 failed"

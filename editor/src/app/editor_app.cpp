@@ -265,7 +265,9 @@ bool EditorApp::open_path(const std::string& path) {
     }
     EditorDocument doc;
     // A new take starts with the product's method when it can run (projects restore their own).
-    doc.reset(load_take_for_editor(abs), ui_.effort_model ? "lma" : "velocity");
+    LoadOptions load;
+    load.roles_path = options_.roles_path;  // stored in the project on save
+    doc.reset(load_take_for_editor(abs, load), ui_.effort_model ? "lma" : "velocity");
     if (!options_.project_path.empty()) doc.set_project_path(options_.project_path);
     open_document(std::move(doc), path);
     return true;

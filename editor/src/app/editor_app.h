@@ -24,6 +24,8 @@ struct EditorOptions {
   std::string project_path;         // --project: the project file a take's first save writes
   std::string model_path;           // --model: the Effort model (default: assets/models/effort.lsm)
   std::string method;               // --method: the method to start with
+  std::string roles_path;           // --roles: role-map JSON for takes opened (not projects,
+                                    // which store their own); "" = detect every role
   std::string screenshot;           // --screenshot FILE.png: headless, write the window, exit
   std::string panel_prefix;         // --panel-screenshots PREFIX: also PREFIX-<panel>.png
   int frames = 0;                   // --frames N: frames to run before the screenshot (headless)

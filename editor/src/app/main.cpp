@@ -16,10 +16,12 @@ namespace {
 
 const char* kUsage =
     "usage: labanseg-editor [TAKE | PROJECT.lsproj] [--project FILE.lsproj] [--model FILE.lsm]\n"
-    "                       [--method NAME] [--autosave-seconds S] [--size WxH]\n"
+    "                       [--method NAME] [--roles FILE.json] [--autosave-seconds S] [--size WxH]\n"
     "                       [--screenshot FILE.png [--frames N] [--panel-screenshots PREFIX]]\n"
     "                       [--bench [--bench-frames N]]\n"
     "  TAKE: .bvh, .amc (with its .asf beside it), .c3d, .gltf, .glb; drop files on the window too.\n"
+    "  --roles maps joint roles for the takes it opens ({\"left_wrist\": \"Hand_L\", ...}); a project\n"
+    "  saved from such a take keeps the file.\n"
     "  --screenshot writes the window after loading (headless: run under xvfb-run) and exits.\n"
     "  --bench prints frames per second while playing and the parameter-change-to-proposals time.\n";
 
@@ -164,6 +166,8 @@ int main(int argc, char** argv) {
         options.model_path = value();
       } else if (a == "--method") {
         options.method = value();
+      } else if (a == "--roles") {
+        options.roles_path = value();
       } else if (a == "--screenshot") {
         options.screenshot = value();
         options.headless = true;

@@ -39,7 +39,7 @@ int to_frames30(int native_1based, double native_fps) {
 int run_effort(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--json", "--no-standardize"});
   args.allow_only(
-      {"--json", "--no-standardize", "--model", "--start-frame", "--end-frame", "--arm"});
+      {"--json", "--no-standardize", "--model", "--start-frame", "--end-frame", "--arm", "--roles"});
   if (args.positional().empty()) throw UsageError{"expected at least one TAKE file"};
   if (args.has("--start-frame") != args.has("--end-frame")) {
     throw UsageError{"--start-frame and --end-frame go together"};
@@ -67,7 +67,11 @@ int run_effort(int argc, char** argv) {
   std::vector<TakeEffort> takes;
   for (const std::string& path : args.positional()) {
     const Take take = load_take(path);
-    const BodyTracks tracks = make_body_tracks(take, take_roles(take));
+    // One --roles file applies to every take.
+    const std::string roles_path = args.value("--roles");
+    const RoleMap roles = take_roles(take, roles_path);
+    require_roles(take, roles, roles_path);
+    const BodyTracks tracks = make_body_tracks(take, roles);
     TakeEffort t;
     t.path = path;
     t.fps = take.fps;

@@ -179,7 +179,8 @@ int run_eval(int argc, char** argv) {
     print_relational_feature_table();
     return 0;
   }
-  args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads"});
+  args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads",
+                   "--roles"});
   const double tolerance = tolerance_option(args);
 
   // Parameter files first: they are small, and a bad one should fail before takes load.
@@ -197,7 +198,8 @@ int run_eval(int argc, char** argv) {
   for (const std::string& m : file_methods) parse_method_list(m);  // unknown method in a file
 
   const std::vector<EvalTake> takes =
-      load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"));
+      load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"),
+                      args.value("--roles"));
   EffortModel model;
   const MethodContext context = method_context(args, methods, model);
 

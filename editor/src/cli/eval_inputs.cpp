@@ -33,7 +33,8 @@ std::vector<std::string> ListArgs::list(const std::string& option) const {
 
 std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
                                       const std::vector<std::string>& truth,
-                                      const std::vector<std::string>& behaviours) {
+                                      const std::vector<std::string>& behaviours,
+                                      const std::string& roles_path) {
   if (takes.empty()) throw UsageError{"expected at least one TAKE file"};
   if (truth.size() != takes.size()) {
     throw UsageError{"expected one --truth CSV per TAKE (" + std::to_string(takes.size()) +
@@ -46,7 +47,8 @@ std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
   }
   std::vector<EvalTake> out;
   for (std::size_t i = 0; i < takes.size(); ++i) {
-    out.push_back(load_eval_take(takes[i], truth[i], behaviours.empty() ? "" : behaviours[i]));
+    out.push_back(
+        load_eval_take(takes[i], truth[i], behaviours.empty() ? "" : behaviours[i], roles_path));
   }
   return out;
 }

@@ -31,11 +31,13 @@ class ListArgs {
 };
 
 // Loads every take with its truth: `truth[i]` belongs to `takes[i]`, as does `behaviours[i]`
-// when given ("-" for a take without behaviour truth). Throws UsageError when the counts
-// differ, InputError from the readers.
+// when given ("-" for a take without behaviour truth). `roles_path` (--roles FILE.json, may be
+// empty) applies to every take: one role map for takes that share a skeleton's names. Throws
+// UsageError when the counts differ, InputError from the readers.
 std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
                                       const std::vector<std::string>& truth,
-                                      const std::vector<std::string>& behaviours);
+                                      const std::vector<std::string>& behaviours,
+                                      const std::string& roles_path = "");
 
 // "all" -> every registered method; "velocity,kcs" -> those. Throws UsageError naming the
 // known methods for an unknown one.

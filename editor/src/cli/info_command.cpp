@@ -1,4 +1,6 @@
-// `labanseg info TAKE [--json]`: what a take holds and whether the method can read it.
+// `labanseg info TAKE [--json] [--asf FILE.asf] [--roles FILE.json]`: what a take holds and
+// whether the method can read it; every role with the joint(s) taken for it and where it came
+// from (detected, or the roles file).
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +19,9 @@ int run_info(int argc, char** argv) {
   LoadOptions options;
   options.asf_path = args.value("--asf");
   const Take take = load_take(args.positional()[0], options);
-  const RoleMap roles = take_roles(take, args.value("--roles"));
+  const std::string roles_path = args.value("--roles");
+  RoleSources sources;
+  const RoleMap roles = take_roles(take, roles_path, &sources);
 
   int unfilled = 0;
   for (const Gap& g : take.gaps) unfilled += g.filled ? 0 : 1;
@@ -45,6 +49,14 @@ int run_info(int argc, char** argv) {
       role_json[role_name(static_cast<JointRole>(r))] = names;
     }
     j["roles"] = role_json;
+    // Where each role came from: "roles file", "detected" or "missing".
+    nlohmann::json source_json = nlohmann::json::object();
+    for (int r = 0; r < kRoleCount; ++r) {
+      source_json[role_name(static_cast<JointRole>(r))] =
+          role_source_name(sources[static_cast<std::size_t>(r)]);
+    }
+    j["role_sources"] = source_json;
+    j["roles_file"] = roles_path;
     j["required_roles_found"] = roles.has_required();
     j["legs_found"] = roles.has_legs();
     nlohmann::json gaps = nlohmann::json::array();
@@ -63,11 +75,16 @@ int run_info(int argc, char** argv) {
   std::printf("frames    %d at %.3f fps (%.3f s)\n", take.frame_count, take.fps, take.duration_s());
   std::printf("joints    %d:", take.skeleton.joint_count());
   for (const Joint& joint : take.skeleton.joints) std::printf(" %s", joint.name.c_str());
-  std::printf("\nroles    ");
+  // One role per line: the joint(s) taken for it, and "(from roles file)" when not detected.
+  std::printf("\nroles     ");
   for (int r = 0; r < kRoleCount; ++r) {
-    std::printf(" %s", describe_role(take.skeleton, roles, static_cast<JointRole>(r)).c_str());
+    std::printf("%s%s\n", r == 0 ? "" : "          ",
+                describe_role(take.skeleton, roles, static_cast<JointRole>(r),
+                              sources[static_cast<std::size_t>(r)])
+                    .c_str());
   }
-  std::printf("\n          required roles %s, legs %s\n", roles.has_required() ? "found" : "MISSING",
+  if (!roles_path.empty()) std::printf("          roles file %s\n", roles_path.c_str());
+  std::printf("          required roles %s, legs %s\n", roles.has_required() ? "found" : "MISSING",
               roles.has_legs() ? "found" : "not found");
   std::printf("gaps      %zu (%d left unfilled)\n", take.gaps.size(), unfilled);
   for (const Gap& g : take.gaps) {

@@ -21,12 +21,12 @@ const Command kCommands[] = {
      "info TAKE [--json] [--asf FILE.asf] [--roles FILE.json]   format, joints, roles, frames, fps, gaps"},
     {"segment", labanseg::cli::run_segment,
      "segment TAKE [--method lma|lma-paper|velocity|kcs|pca|grid|random] [--model MODEL] [--search pruned|dense] "
-     "[--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png] [--truth CSV] [--threads N]"},
+     "[--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png] [--truth CSV] [--threads N] [--asf FILE.asf] [--roles FILE.json]"},
     {"bench", labanseg::cli::run_bench, "bench [--only NAME]   benchmarks: figure, target, ratio"},
     {"eval", labanseg::cli::run_eval,
-     "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--json] [--chart FILE.png] [--downstream] | eval --list-features   Table 3 (and 4): methods against manual segments"},
+     "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--roles FILE.json] [--json] [--chart FILE.png] [--downstream] | eval --list-features   Table 3 (and 4): methods against manual segments"},
     {"tune", labanseg::cli::run_tune,
-     "tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S] [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json]   grid descent of a method's granularity parameters"},
+     "tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S] [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json] [--roles FILE.json]   grid descent of a method's granularity parameters"},
     {"chain", labanseg::cli::run_chain,
      "chain CLIP... --out TAKE.bvh --truth FILE.csv [--seed N] [--transition S] [--min-hold S] [--max-hold S] [--no-resample] [--quiet]   one take from clips of one skeleton, spans as truth"},
     {"make-sample", labanseg::cli::run_make_sample,
@@ -34,7 +34,7 @@ const Command kCommands[] = {
     {"train", labanseg::cli::run_train,
      "train [--corpus DIR] --out MODEL [--restarts N] [--max-shift S] [--seed N] [--threads N] [--no-standardize] [--pca] [--report docs/effort.md]   train the Effort classifier"},
     {"effort", labanseg::cli::run_effort,
-     "effort TAKE... [--model MODEL] [--start-frame A --end-frame B] [--arm auto|left|right] [--no-standardize] [--json]   Effort of whole takes or a frame range"},
+     "effort TAKE... [--model MODEL] [--start-frame A --end-frame B] [--arm auto|left|right] [--roles FILE.json] [--no-standardize] [--json]   Effort of whole takes or a frame range"},
     {"export", labanseg::cli::run_export,
      "export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE] [--state-machine IN.json] [--sidecar OUT.json]\n"
      "                   [--asf FILE.asf] --out FILE.glb   accepted segments as glTF clips + state machine (docs/export.md)"},
@@ -43,6 +43,10 @@ const Command kCommands[] = {
 void print_help() {
   std::printf("labanseg — segment motion capture into short motions with Laban Effort\n\nusage:\n");
   for (const Command& c : kCommands) std::printf("  labanseg %s\n", c.usage);
+  std::printf(
+      "\n--roles FILE.json maps joint roles by hand ({\"left_wrist\": \"Hand_L\", \"pelvis\": [\"LASI\", \"RASI\"]});\n"
+      "roles it leaves out are detected from the joint names. With several takes (eval, tune,\n"
+      "effort) the one file applies to every take.\n");
 }
 
 }  // namespace

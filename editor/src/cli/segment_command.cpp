@@ -82,6 +82,7 @@ int run_segment(int argc, char** argv) {
   load.asf_path = args.value("--asf");
   const Take take = load_take(take_path, load);
   const RoleMap roles = take_roles(take, args.value("--roles"));
+  require_roles(take, roles, args.value("--roles"));
   const BodyTracks tracks = make_body_tracks(take, roles);
   if (tracks.frame_count() < kMinSegmentFrames) {
     throw InputError::in_file(take_path, "the take lasts " + std::to_string(tracks.frame_count()) +

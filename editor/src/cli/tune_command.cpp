@@ -16,7 +16,8 @@ int run_tune(int argc, char** argv) {
   ListArgs lists(argc, argv, 2, {"--truth"});
   const Args args(lists.argc(), lists.argv(), 1, {});
   args.allow_only(
-      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params"});
+      {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params",
+       "--roles"});
   if (!args.has("--method")) throw UsageError{"--method M is required"};
   if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
   const std::vector<std::string> names = parse_method_list(args.value("--method"));
@@ -28,7 +29,8 @@ int run_tune(int argc, char** argv) {
     throw UsageError{"--max-evaluations must be in [1, 100000]"};
   options.max_evaluations = static_cast<int>(max_eval);
 
-  const std::vector<EvalTake> takes = load_eval_takes(args.positional(), lists.list("--truth"), {});
+  const std::vector<EvalTake> takes =
+      load_eval_takes(args.positional(), lists.list("--truth"), {}, args.value("--roles"));
   EffortModel model;
   const MethodContext context = method_context(args, names, model);
   const auto method = make_method(names.front());

@@ -556,3 +556,58 @@ TEST_CASE("editor document: CMU 86_01 in native and classifier frames") {
   const int id = doc.accept_proposal("velocity", kRowMerged, 0);
   CHECK(doc.clip(id) != nullptr);
 }
+
+TEST_CASE("editor document: a take opened with a roles file keeps it in the project") {
+  const std::string dir = test::scratch_dir("editor_document_roles");
+  const AutosaveDir autosaves(dir + "/autosave");
+  // The sample take with every joint renamed: no role can be detected.
+  std::string text = file_text(test::source_path("assets/takes/sample.bvh"));
+  std::vector<std::string> names;
+  for (const char* keyword : {"ROOT ", "JOINT "}) {
+    for (std::size_t at = text.find(keyword); at != std::string::npos; at = text.find(keyword, at + 1)) {
+      const std::size_t start = at + std::string(keyword).size();
+      const std::size_t end = text.find_first_of(" \t\r\n", start);
+      names.push_back(text.substr(start, end - start));
+    }
+  }
+  std::string json = "{";
+  const std::vector<std::pair<std::string, std::string>> roles = {
+      {"sternum", "Spine2"}, {"head", "Head"}, {"pelvis", "Hips"}, {"left_shoulder", "LeftArm"},
+      {"left_elbow", "LeftForeArm"}, {"left_wrist", "LeftHand"}, {"right_shoulder", "RightArm"},
+      {"right_elbow", "RightForeArm"}, {"right_wrist", "RightHand"}};
+  for (const auto& [role, joint] : roles) {
+    json += std::string(json.size() > 1 ? ", " : "") + "\"" + role + "\": \"X" + joint + "\"";
+  }
+  json += "}";
+  for (const std::string& name : names) {
+    for (const std::string kw : {"ROOT ", "JOINT "}) {
+      const std::string from = kw + name + "\n", to = kw + "X" + name + "\n";
+      for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + 1)) {
+        text.replace(at, from.size(), to);
+      }
+    }
+  }
+  const std::string take_path = dir + "/renamed.bvh";
+  const std::string roles_path = dir + "/roles.json";
+  std::ofstream(take_path) << text;
+  std::ofstream(roles_path) << json;
+
+  CHECK_THROWS_WITH_AS(load_take_for_editor(take_path), doctest::Contains("no joint found for role(s) sternum"),
+                       InputError);
+  LoadOptions options;
+  options.roles_path = roles_path;
+  EditorDocument doc;
+  doc.reset(load_take_for_editor(take_path, options));
+  REQUIRE(doc.has_take());
+  CHECK(doc.take()->roles.has_required());
+  const std::string project = dir + "/p.lsproj";
+  doc.save_project(project);
+  CHECK(nlohmann::json::parse(file_text(project))["take"]["roles_path"] == fs::absolute(roles_path).string());
+  const EditorDocument back = EditorDocument::open_project(project);
+  CHECK(back.take()->options.roles_path == fs::absolute(roles_path).string());
+  CHECK(back.take()->roles.has_required());
+  // A role file that lacks roles is named in the one-line error.
+  std::ofstream(dir + "/partial.json") << R"({"head": "XHead"})";
+  options.roles_path = dir + "/partial.json";
+  CHECK_THROWS_WITH_AS(load_take_for_editor(take_path, options), doctest::Contains("partial.json"), InputError);
+}

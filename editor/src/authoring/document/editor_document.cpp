@@ -31,8 +31,8 @@ std::shared_ptr<const LoadedTake> load_take_for_editor(const std::string& path,
   t->path = path;
   t->options = options;
   t->take = load_take(path, options);
-  t->roles = take_roles(t->take);
-  require_roles(t->take, t->roles);
+  t->roles = take_roles(t->take, options.roles_path);
+  require_roles(t->take, t->roles, options.roles_path);
   t->tracks = make_body_tracks(t->take, t->roles);
   t->world = forward_kinematics(t->take);
   return t;

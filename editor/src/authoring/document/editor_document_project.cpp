@@ -2,7 +2,8 @@
 //
 //   {"format": "labanseg-project", "version": 1,
 //    "take": {"path": "/abs/86_01.amc", "relative": "../data/86_01.amc", "asf_path": "",
-//             "animation": "", "native_fps": 120, "native_frames": 4579},
+//             "animation": "", "roles_path": "" (the --roles file, absolute; "" = detected),
+//             "native_fps": 120, "native_frames": 4579},
 //    "current_method": "velocity", "method_params": {"velocity": {"min_speed": 0.3}},
 //    "proposals": [{"method": "velocity", "params": {...}, "compute_ms": 3.1,
 //                   "rows": [{"limb": "right_arm", "segments": [{"start_frame30": 12, ...}]}]}],
@@ -193,6 +194,8 @@ std::string EditorDocument::to_project_json(const std::string& project_path) con
     take["relative"] = relative;
     take["asf_path"] = take_->options.asf_path.empty() ? "" : absolute_path(take_->options.asf_path);
     take["animation"] = take_->options.animation;
+    take["roles_path"] =
+        take_->options.roles_path.empty() ? "" : absolute_path(take_->options.roles_path);
     take["native_fps"] = take_->native_fps();
     take["native_frames"] = take_->native_frame_count();
   }
@@ -317,6 +320,7 @@ EditorDocument EditorDocument::from_project_json(const std::string& text, const 
   LoadOptions options;
   options.asf_path = r.str_or(tj, "asf_path", "");
   options.animation = r.str_or(tj, "animation", "");
+  options.roles_path = r.str_or(tj, "roles_path", "");  // absent in projects before --roles
   std::shared_ptr<const LoadedTake> take;
   try {
     take = load_take_for_editor(take_path, options);

@@ -35,11 +35,13 @@ double take_duration_s(const BodyTracks& tracks) {
 }  // namespace
 
 EvalTake load_eval_take(const std::string& take_path, const std::string& truth_csv,
-                        const std::string& behaviours_csv) {
+                        const std::string& behaviours_csv, const std::string& roles_path) {
   EvalTake t;
   t.path = take_path;
   t.take = load_take(take_path);
-  t.tracks = make_body_tracks(t.take, take_roles(t.take));
+  const RoleMap roles = take_roles(t.take, roles_path);
+  require_roles(t.take, roles, roles_path);
+  t.tracks = make_body_tracks(t.take, roles);
   t.truth = read_truth_csv(truth_csv, t.take.fps);
   if (!behaviours_csv.empty() && behaviours_csv != "-") {
     t.behaviours = read_truth_csv(behaviours_csv, t.take.fps);

@@ -68,16 +68,28 @@ RoleMap read_role_map(const std::string& path, const Skeleton& skeleton) {
   return map;
 }
 
-RoleMap take_roles(const Take& take, const std::string& role_map_path) {
+RoleMap take_roles(const Take& take, const std::string& role_map_path, RoleSources* sources) {
   RoleMap roles = role_map_path.empty() ? RoleMap() : read_role_map(role_map_path, take.skeleton);
+  if (sources != nullptr) {
+    for (int r = 0; r < kRoleCount; ++r) {
+      (*sources)[static_cast<std::size_t>(r)] =
+          roles.count[r] > 0 ? RoleSource::kRolesFile : RoleSource::kMissing;
+    }
+  }
   std::vector<std::string_view> names;
   names.reserve(take.skeleton.joints.size());
   for (const Joint& j : take.skeleton.joints) names.emplace_back(j.name);
   detect_roles(Span<const std::string_view>(names.data(), names.size()), roles);
+  if (sources != nullptr) {
+    for (int r = 0; r < kRoleCount; ++r) {
+      RoleSource& s = (*sources)[static_cast<std::size_t>(r)];
+      if (s == RoleSource::kMissing && roles.count[r] > 0) s = RoleSource::kDetected;
+    }
+  }
   return roles;
 }
 
-void require_roles(const Take& take, const RoleMap& roles) {
+void require_roles(const Take& take, const RoleMap& roles, const std::string& role_map_path) {
   std::string missing;
   for (int r = 0; r < kRequiredRoleCount; ++r) {
     if (roles.count[r] == 0) {
@@ -85,12 +97,15 @@ void require_roles(const Take& take, const RoleMap& roles) {
     }
   }
   if (missing.empty()) return;
-  throw InputError::in_file(take.source, "no joint found for role(s) " + missing +
-                                             " (map them with --roles FILE.json); the take has: " +
-                                             joint_list(take.skeleton));
+  const std::string hint = role_map_path.empty()
+                               ? " (map them with --roles FILE.json)"
+                               : " (neither detected nor in the roles file " + role_map_path + ")";
+  throw InputError::in_file(take.source, "no joint found for role(s) " + missing + hint +
+                                             "; the take has: " + joint_list(take.skeleton));
 }
 
-std::string describe_role(const Skeleton& skeleton, const RoleMap& roles, JointRole role) {
+std::string describe_role(const Skeleton& skeleton, const RoleMap& roles, JointRole role,
+                          RoleSource source) {
   const int r = static_cast<int>(role);
   std::string s = std::string(role_name(role)) + "=";
   if (roles.count[r] == 0) return s + "-";
@@ -98,7 +113,17 @@ std::string describe_role(const Skeleton& skeleton, const RoleMap& roles, JointR
     if (k) s += "+";
     s += skeleton.joints[static_cast<std::size_t>(roles.joint[r][k])].name;
   }
+  if (source == RoleSource::kRolesFile) s += " (from roles file)";
   return s;
+}
+
+const char* role_source_name(RoleSource source) {
+  switch (source) {
+    case RoleSource::kRolesFile: return "roles file";
+    case RoleSource::kDetected: return "detected";
+    case RoleSource::kMissing: break;
+  }
+  return "missing";
 }
 
 }  // namespace labanseg

@@ -31,10 +31,11 @@ struct MethodContext {
   int threads = 1;                            // worker threads a method may use
 };
 
-// Loads a take (load_take, detected roles, make_body_tracks) and its truth files. An empty
-// `behaviours_csv` (or "-") means none. Throws InputError from the readers.
+// Loads a take (load_take, its roles: those of the role-map file `roles_path` when not empty,
+// the rest detected; make_body_tracks) and its truth files. An empty `behaviours_csv` (or "-")
+// means none. Throws InputError from the readers, and for missing roles (naming `roles_path`).
 EvalTake load_eval_take(const std::string& take_path, const std::string& truth_csv,
-                        const std::string& behaviours_csv = "");
+                        const std::string& behaviours_csv = "", const std::string& roles_path = "");
 
 // Truth spans grouped by annotator (files without an annotator column give one group), in
 // order of first appearance.

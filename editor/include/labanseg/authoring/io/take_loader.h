@@ -13,6 +13,10 @@ struct LoadOptions {
   std::string asf_path;
   // glTF: the animation to read (by name); empty: the first.
   std::string animation;
+  // A role-map JSON file (take_roles.h) for the take's joint roles; empty: every role is
+  // detected from the names. load_take itself does not read it: the callers that give a take
+  // its roles (take_roles(take, options.roles_path), the editor, eval) do.
+  std::string roles_path;
 };
 
 // Reads a take, choosing the reader by extension (.bvh, .amc, .asf+.amc, .c3d, .gltf, .glb).
