@@ -196,7 +196,7 @@ int run_eval(int argc, char** argv) {
     return 0;
   }
   args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads", "--suite",
-                   "--source"});
+                   "--source", "--roles"});
   const double tolerance = tolerance_option(args);
 
   // Parameter files first: they are small, and a bad one should fail before takes load.
@@ -219,7 +219,8 @@ int run_eval(int argc, char** argv) {
   std::vector<EvalTake> takes;
   std::vector<std::string> take_source;  // per take: its suite source ("" without --suite)
   if (sources.empty()) {
-    takes = load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"));
+    takes = load_eval_takes(args.positional(), lists.list("--truth"), lists.list("--behaviours"),
+                            args.value("--roles"));
   }
   for (const LoadedSource& s : sources) {
     for (const EvalTake& t : s.takes) {

@@ -32,11 +32,13 @@ class ListArgs {
 };
 
 // Loads every take with its truth: `truth[i]` belongs to `takes[i]`, as does `behaviours[i]`
-// when given ("-" for a take without behaviour truth). Throws UsageError when the counts
-// differ, InputError from the readers.
+// when given ("-" for a take without behaviour truth). `roles_path` (--roles FILE.json, may be
+// empty) applies to every take: one role map for takes that share a skeleton's names. Throws
+// UsageError when the counts differ, InputError from the readers.
 std::vector<EvalTake> load_eval_takes(const std::vector<std::string>& takes,
                                       const std::vector<std::string>& truth,
-                                      const std::vector<std::string>& behaviours);
+                                      const std::vector<std::string>& behaviours,
+                                      const std::string& roles_path = "");
 
 // The sources of --suite FILE a command works on (benchmark_suite.h): with --source NAME that
 // source alone (tuned or not); with --hold-out NAME every tuned source but that one; else every

@@ -20,7 +20,7 @@ int run_tune(int argc, char** argv) {
   const Args args(lists.argc(), lists.argv(), 1, {});
   args.allow_only(
       {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params", "--suite",
-       "--hold-out", "--source"});
+       "--hold-out", "--source", "--roles"});
   if (!args.has("--method")) throw UsageError{"--method M is required"};
   if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
   const std::vector<std::string> names = parse_method_list(args.value("--method"));
@@ -36,7 +36,8 @@ int run_tune(int argc, char** argv) {
   if (!sources.empty() && (!args.positional().empty() || lists.has("--truth")))
     throw UsageError{"give TAKE... --truth CSV... or --suite FILE, not both"};
   const std::vector<EvalTake> takes =
-      sources.empty() ? load_eval_takes(args.positional(), lists.list("--truth"), {}) : std::vector<EvalTake>{};
+      sources.empty() ? load_eval_takes(args.positional(), lists.list("--truth"), {}, args.value("--roles"))
+                      : std::vector<EvalTake>{};
   EffortModel model;
   const MethodContext context = method_context(args, names, model);
   const auto method = make_method(names.front());

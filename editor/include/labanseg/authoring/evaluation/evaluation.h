@@ -31,12 +31,12 @@ struct MethodContext {
   int threads = 1;                            // worker threads a method may use
 };
 
-// Loads a take (load_take, detected roles, make_body_tracks) and its truth files. An empty
-// `behaviours_csv` (or "-") means none. Throws InputError from the readers.
-// An empty `truth_csv` (or "-") means no motion truth (a take with behaviour truth only).
-// `roles_json` (optional) is a role map (take_roles.h) applied before detection.
+// Loads a take (load_take, its roles: those of the role-map file `roles_path` when not empty,
+// the rest detected; make_body_tracks) and its truth files. An empty `behaviours_csv` (or "-")
+// means none, and so does an empty `truth_csv` (or "-": a take with behaviour truth only).
+// Throws InputError from the readers, and for missing roles (naming `roles_path`).
 EvalTake load_eval_take(const std::string& take_path, const std::string& truth_csv,
-                        const std::string& behaviours_csv = "", const std::string& roles_json = "");
+                        const std::string& behaviours_csv = "", const std::string& roles_path = "");
 
 // Truth spans grouped by annotator (files without an annotator column give one group), in
 // order of first appearance.
