@@ -18,20 +18,29 @@ import time
 
 METHODS = ["lma", "lma-paper", "velocity", "kcs", "pca", "grid", "random"]
 
-# Ablation rows: lma with one change of issue 19 on or off. NAME -> (start parameters, what it is).
-# Parameters a variant sets that the tuner does not move stay where the variant puts them.
+# Ablation rows: lma from its pinned start with the changes of issue 19 on or off.
+# NAME -> (start parameters over the pinned start, extra `tune` arguments, what it is). An option
+# a row leaves off is held off (--fixed) so that the tuner cannot switch it on.
 # "length_prior_s": "learned" is replaced per fold by the geometric mean length of the tuning
 # sources' truth spans (learned_length_s).
+CALIBRATED = {"pruned_speed_fraction": 0.3, "min_peak_speed": 0, "min_peak_fraction": 0.3}
+LENGTH_PRIOR = {"w_length": 1, "length_prior_s": "learned", "max_length_s": 6}
+NO_CALIBRATION = ["pruned_speed_fraction", "min_peak_fraction"]
+NO_LENGTH = ["w_length"]
 VARIANTS = [
-    ("lma", {}, "shipped `lma` (defaults of this commit)"),
-    ("lma_calibrated", {"pruned_speed_fraction": 0.3, "min_peak_speed": 0, "min_peak_fraction": 0.3},
+    ("lma_before", {}, ["--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
+     "`lma` as it was before this benchmark (hand-chosen pair weights, absolute thresholds, 3.33 s cap)"),
+    ("lma_calibrated", CALIBRATED, ["--fixed", ",".join(NO_LENGTH)],
      "thresholds calibrated on the take (fractions of its 95th-percentile speeds)"),
-    ("lma_length_prior", {"w_length": 1, "length_prior_s": "learned", "max_length_s": 6},
+    ("lma_length_prior", LENGTH_PRIOR, ["--fixed", ",".join(NO_CALIBRATION)],
      "length prior learned from truth, candidates up to 6 s"),
-    ("lma_calibrated_length", {"pruned_speed_fraction": 0.3, "min_peak_speed": 0, "min_peak_fraction": 0.3,
-                               "w_length": 1, "length_prior_s": "learned", "max_length_s": 6},
-     "both"),
+    ("lma_learned_weights", {}, ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
+     "pair-score weights learned from the tuning sources' truth (logistic regression)"),
+    ("lma_all", dict(CALIBRATED, **LENGTH_PRIOR), ["--learn-pair-weights"], "all three changes"),
 ]
+# The `lma` row of the method tables: the variant the held-out means favour (chosen before the
+# final run from the ablation, and named in the report).
+LMA_ROW = os.environ.get("LMA_ROW", "lma_learned_weights")
 
 TOLERANCE_S = 0.5
 START = time.time()
@@ -96,7 +105,9 @@ def build_suite(bin_path, data, work):
     os.makedirs(corpus, exist_ok=True)
     for clips in by_action.values():
         for c in clips[1::2]:
-            os.symlink(os.path.abspath(c), os.path.join(corpus, os.path.basename(c)))
+            link = os.path.join(corpus, os.path.basename(c))
+            if not os.path.lexists(link):  # a work folder kept from an earlier run holds it already
+                os.symlink(os.path.abspath(c), link)
     log("training the benchmark's Effort model on %d clips" % len(os.listdir(corpus)))
     t0 = time.time()
     model = os.path.join(work, "benchmark.lsm")
@@ -109,14 +120,16 @@ def build_suite(bin_path, data, work):
     def chain(name, clips, seed, flow):
         out = os.path.join(chains, name + ".bvh")
         truth = os.path.join(chains, name + ".csv")
-        extra = ["--min-hold", "0", "--max-hold", "0", "--transition", "0.2"] if flow else []
+        # Flowing: no holds, the chain's default 0.5 s eased transition (0.2 s joined unrelated
+        # poses, the end of a bow and the start of a walk, faster than any captured motion).
+        extra = ["--min-hold", "0", "--max-hold", "0"] if flow else []
         run([bin_path, "chain"] + clips + ["--out", out, "--truth", truth, "--seed", str(seed), "--quiet"] + extra)
         return {"take": os.path.relpath(out, work), "truth": os.path.relpath(truth, work)}
 
     log("chains")
     perform = []
     for i, (action, clips) in enumerate(sorted(by_action.items())):
-        chained = clips[0::2][:16]
+        chained = clips[0::2][:10]
         perform.append(chain("perform_%s_holds" % action, chained, i + 1, False))
         perform.append(chain("perform_%s_flow" % action, chained, i + 1, True))
     bandai = [chain("bandai_%s" % name, clips, i + 1, True) for i, (name, clips) in enumerate(bandai_chains_clips(data))]
@@ -125,10 +138,10 @@ def build_suite(bin_path, data, work):
         return os.path.relpath(os.path.join(data, *parts), work)
 
     suite = {"version": 1, "sources": [
-        {"name": "perform", "description": "PERFORM chains: 16 clips of one action each, 5 actions, with idle holds "
-         "(0.3-1.5 s, 0.5 s transitions) and flowing (0.2 s transitions, no holds)", "takes": perform},
+        {"name": "perform", "description": "PERFORM chains: 10 clips of one action each, 5 actions, with idle holds "
+         "(0.3-1.5 s, 0.5 s transitions) and flowing (0.5 s transitions, no holds)", "takes": perform},
         {"name": "bandai", "description": "Bandai-Namco chains: one per style (bow, bye, byebye, guide, walk in a "
-         "seeded order) and respond+call, flowing (0.2 s transitions, no holds)", "takes": bandai},
+         "seeded order) and respond+call, flowing (0.5 s transitions, no holds)", "takes": bandai},
         {"name": "cmu86", "description": "CMU 86_01 against the hand-made motion spans 86_01.motions.csv",
          "takes": [{"take": data_path("cmu86", "86_01.amc"), "truth": data_path("cmu86", "86_01.motions.csv")}]},
         {"name": "synthetic", "description": "the embedded synthetic sample (procedural character, exact spans)",
@@ -175,7 +188,7 @@ def main():
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     jobs = int(os.environ.get("JOBS", "2"))
-    evals = os.environ.get("MAX_EVALUATIONS", "60")
+    evals = os.environ.get("MAX_EVALUATIONS", "30")
     work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="labanseg-benchmark-")
     os.makedirs(work, exist_ok=True)
     try:
@@ -195,28 +208,32 @@ def report(a, jobs, evals, work):
     os.makedirs(evals_dir, exist_ok=True)
     base = ["--suite", suite_path, "--model", model, "--threads", "1", "--tolerance", str(TOLERANCE_S)]
 
-    rows = [(m, m, {}, "") for m in METHODS if m != "lma"] + [(n, "lma", p, d) for n, p, d in VARIANTS]
+    rows = [(m, m, {}, [], "") for m in METHODS if m != "lma"] + [(n, "lma", p, x, d) for n, p, x, d in VARIANTS]
+    with open("docs/benchmark_start.json") as f:
+        pinned = json.load(f)["start"]
     learned = {fold: learned_length_s(a.bin, work, suite, [s for s in tuned_sources if s != fold])
                for fold in tuned_sources}
     learned["all"] = learned_length_s(a.bin, work, suite, tuned_sources)
     log("length prior learned per fold: " + ", ".join("%s %.2f s" % kv for kv in sorted(learned.items())))
     start_files = {}
-    for name, method, params, _ in rows:
+    for name, method, params, _, _ in rows:
         for fold in tuned_sources + ["all"]:
             start_files[(name, fold)] = os.path.join(params_dir, "%s.%s.start.json" % (name, fold))
+            start = dict(pinned[method])
+            start.update({k: (learned[fold] if v == "learned" else v) for k, v in params.items()})
             with open(start_files[(name, fold)], "w") as f:
-                json.dump({"method": method, "params": {k: (learned[fold] if v == "learned" else v)
-                                                        for k, v in params.items()}}, f)
+                json.dump({"method": method, "params": start}, f, sort_keys=True)
 
     # Tunes: every row on every fold (all tuned sources but one) and on all of them (the shipped
     # defaults); velocity also on each source alone (the oracle the issue compares against).
     tunes = []
-    for name, method, _, _ in rows:
+    for name, method, _, extra, _ in rows:
         for fold in tuned_sources + ["all"]:
-            tunes.append((name, method, fold, ["--hold-out", fold] if fold != "all" else []))
+            tunes.append((name, method, fold, (["--hold-out", fold] if fold != "all" else []) + extra))
     for fold in tuned_sources:
         tunes.append(("velocity", "velocity", "oracle_" + fold, ["--source", fold]))
     tune_time = {}
+    reused = set()  # tunings kept from an earlier run (REUSE_TUNES=1)
     start_files_folds = set(tuned_sources + ["all"])
 
     def tune(job):
@@ -224,9 +241,24 @@ def report(a, jobs, evals, work):
         out = os.path.join(params_dir, "%s.%s.json" % (name, fold))
         t0 = time.time()
         start = start_files[(name, fold if fold in start_files_folds else "all")]
-        run([a.bin, "tune", "--method", method, "--params", start, "--out", out,
-             "--max-evaluations", evals] + base + select)
+        command = [a.bin, "tune", "--method", method, "--params", start, "--out", out,
+                   "--max-evaluations", evals] + base + select
+        # REUSE_TUNES=1: a tuning whose command, start and output are kept from an earlier run of
+        # this work folder is not run again (a rerun after the defaults changed re-evaluates only).
+        with open(start) as f:
+            key = json.dumps([command, f.read()])
+        stamp = out + ".command"
+        if os.environ.get("REUSE_TUNES") == "1" and os.path.exists(out) and os.path.exists(stamp):
+            with open(stamp) as f:
+                kept = json.load(f)
+            if kept["key"] == key:
+                tune_time[(name, fold)] = kept["seconds"]
+                reused.add((name, fold))
+                return job
+        run(command, stdout=out + ".log")
         tune_time[(name, fold)] = time.time() - t0
+        with open(stamp, "w") as f:
+            json.dump({"key": key, "seconds": tune_time[(name, fold)]}, f)
         return job
 
     log("%d tunes, %d at a time, budget %s evaluations each" % (len(tunes), jobs, evals))
@@ -237,12 +269,14 @@ def report(a, jobs, evals, work):
     # Evaluations: each row's fold parameters on the source held out of that fold; the shipped
     # defaults (no parameters) and the all-sources tuning on every source; the velocity oracle.
     evaluations = []
-    for name, method, _, _ in rows:
+    for name, method, _, _, _ in rows:
         for src in tuned_sources:
             evaluations.append((name, method, "heldout", src, os.path.join(params_dir, "%s.%s.json" % (name, src))))
         for src in all_sources:
-            evaluations.append((name, method, "defaults", src, None))
             evaluations.append((name, method, "all", src, os.path.join(params_dir, "%s.all.json" % name)))
+    for method in METHODS:  # the code's defaults, once per method
+        for src in all_sources:
+            evaluations.append((method, method, "defaults", src, None))
     for src in tuned_sources:
         evaluations.append(("velocity", "velocity", "oracle", src, os.path.join(params_dir, "velocity.oracle_%s.json" % src)))
 
@@ -260,7 +294,7 @@ def report(a, jobs, evals, work):
     # Pictures: held-out similarity per method on each source (score_chart), heatmaps of lma.
     log("pictures")
     for src in tuned_sources:
-        files = [os.path.join(params_dir, "%s.%s.json" % (m, src)) for m in METHODS]
+        files = [os.path.join(params_dir, "%s.%s.json" % (LMA_ROW if m == "lma" else m, src)) for m in METHODS]
         run([a.bin, "eval", "--source", src, "--chart", "docs/benchmark_%s.png" % src] + base + ["--params"] + files)
     # The picture titles name the take as given: the chain by its name inside the work folder,
     # 86_01 repository-relative.
@@ -269,6 +303,7 @@ def report(a, jobs, evals, work):
             ("cmu86", os.path.join(a.data, "cmu86", "86_01.amc"), os.path.join(a.data, "cmu86", "86_01.motions.csv"), "."),
             ("bandai", bandai["take"], bandai["truth"], work)):
         p = subprocess.run([a.bin, "segment", take, "--method", "lma", "--model", os.path.abspath(model), "--truth", truth,
+                            "--params", os.path.abspath(os.path.join(params_dir, "%s.all.json" % LMA_ROW)),
                             "--heatmap", os.path.abspath("docs/benchmark_heatmap_%s.png" % tag), "--out", os.devnull],
                            cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if p.returncode != 0:
@@ -277,8 +312,8 @@ def report(a, jobs, evals, work):
 
     import benchmark_format
     text = benchmark_format.format_report(
-        suite=suite, rows=rows, methods=METHODS, tuned_sources=tuned_sources, evals_dir=evals_dir,
-        params_dir=params_dir, tune_time=tune_time, train_s=train_s, budget=evals, jobs=jobs,
+        suite=suite, rows=rows, methods=METHODS, lma_row=LMA_ROW, tuned_sources=tuned_sources, evals_dir=evals_dir,
+        params_dir=params_dir, tune_time=tune_time, reused=len(reused), train_s=train_s, budget=evals, jobs=jobs,
         total_s=time.time() - START, tolerance=TOLERANCE_S)
     with open(a.out, "w") as f:
         f.write(text)

@@ -7,7 +7,7 @@
 # LABANSEG_BIN defaults to build/editor/labanseg, DATA_DIR to ../shared/data (the repository's
 # sibling). Needs python3. Work files go to a temporary folder that is removed at the end
 # (KEEP_WORK=1 keeps it, WORK=DIR chooses it); JOBS=N commands run at once (default 2, one
-# thread each); MAX_EVALUATIONS=N is the tuner's budget per method and fold (default 60).
+# thread each); MAX_EVALUATIONS=N is the tuner's budget per method and fold (default 30).
 # The protocol is written into the report (docs/benchmark.py builds the suite, tunes and
 # evaluates).
 set -euo pipefail

@@ -57,7 +57,9 @@ run_case() {  # run_case NAME ARGS...
 
 run_case velocity --method velocity
 if [ -f "$model" ]; then
-  run_case lma_pruned --method lma-paper --model "$model" --heatmap "$tmp/lma_pruned.png"
+  # lma-paper at its threshold before the benchmark tuned it to 0.1 (docs/benchmark_start.json).
+  echo '{"method": "lma-paper", "params": {"pruned_speed_threshold": 1.5}}' > "$tmp/paper.json"
+  run_case lma_pruned --method lma-paper --model "$model" --params "$tmp/paper.json" --heatmap "$tmp/lma_pruned.png"
   run_case lma_dense --method lma-paper --model "$model" --search dense
   run_case lma --method lma --model "$model"
   # Without the gap handling the paper's pruned search put segments across this gap; it must

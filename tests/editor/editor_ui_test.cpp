@@ -51,6 +51,15 @@ EditorOptions options_for(const std::vector<std::string>& inputs, const std::str
 
 std::string take_86() { return test::data_path("cmu86/86_01.amc"); }
 
+// velocity (and lma-paper) at their defaults before the benchmark tuned them
+// (docs/benchmark_start.json): tuned on all sources they propose few segments on 86_01, and
+// these tests click through proposals.
+void busy_baselines(EditorApp& app) {
+  app.doc().set_method_param("velocity", "boundary_speed", 1.0);
+  app.doc().set_method_param("velocity", "peak_speed", 3.0);
+  app.doc().set_method_param("lma-paper", "pruned_speed_threshold", 1.5);
+}
+
 int png_width(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   unsigned char h[24] = {};
@@ -79,6 +88,9 @@ TEST_CASE("editor UI: select, accept, rename, undo, redo, reject, adjust, save, 
     REQUIRE(app.doc().proposals("velocity") != nullptr);
     CHECK(app.doc().proposals("velocity")->rows.size() == 3);
     CHECK_FALSE(app.doc().is_dirty());
+    busy_baselines(app);  // a parameter change marks the project changed
+    REQUIRE(app.wait_for_jobs());
+    ui.frames(2);
     for (const char* panel : {kViewportWindow, kTimelineWindow, kHeatmapWindow, kEffortWindow, kParamsWindow,
                               kStateMachineWindow}) {
       CHECK(ui.has(panel));
@@ -256,6 +268,7 @@ TEST_CASE("editor UI: state machine, export, drop a file, screenshot") {
   LABANSEG_REQUIRE_SHARED_DATA();
   const Sandbox box("editor_ui_export");
   EditorApp app(options_for({take_86()}));
+  busy_baselines(app);
   test::UiDriver ui(app);
   REQUIRE(app.wait_for_jobs());
   ui.frames(2);
@@ -323,6 +336,7 @@ TEST_CASE("editor UI: heatmap hover and click with an LMA method") {
   o.model_path = model;
   o.method = "lma-paper";
   EditorApp app(o);
+  busy_baselines(app);
   test::UiDriver ui(app);
   REQUIRE(app.ui().effort_model != nullptr);
   REQUIRE(app.wait_for_jobs(120.0));

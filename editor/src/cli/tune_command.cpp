@@ -5,22 +5,57 @@
 // `labanseg tune --suite FILE [--hold-out NAME | --source NAME] ...` tunes on a benchmark
 // suite's sources instead (benchmark_suite.h): the objective is the mean over the sources of
 // similarity per truth span, so that every source weighs alike.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "commands.h"
 #include "eval_inputs.h"
+#include "labanseg/authoring/evaluation/pair_weight_learning.h"
 #include "labanseg/authoring/evaluation/param_tuner.h"
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/segmentation/params_file.h"
 
 namespace labanseg::cli {
 
+namespace {
+
+// --learn-pair-weights: `start` with lma's pair-term weights replaced by a logistic regression
+// on the tuning data (pair_weight_learning.h; the length term only when w_length starts
+// non-zero), rounded to 0.01 and clamped to the weights'
+// range; the weights are then fixed, so the descent tunes the thresholds around them.
+MethodParams learn_weights_into(MethodParams start, const std::vector<LoadedSource>& sources,
+                                const std::vector<EvalTake>& takes, TuneOptions& options, const MethodContext& context) {
+  std::vector<LoadedSource> data = sources;
+  if (data.empty()) data.push_back(LoadedSource{"takes", takes, 0});
+  // Every term, except the length term when its weight starts at 0 (an ablation of its own).
+  PairTermMask use;
+  use.fill(true);
+  use[static_cast<std::size_t>(PairTerm::kLength)] = start.at("w_length") != 0.0;
+  const LearnedPairWeights learned = learn_pair_weights(data, start, use, options.tolerance_s, context);
+  std::printf("learned pair weights from %d candidate pairs (%d matching a truth span), bias %.2f:", learned.samples,
+              learned.positives, learned.bias);
+  for (int t = 0; t < kPairTermCount; ++t) {
+    const std::string name = std::string("w_") + pair_term_name(static_cast<PairTerm>(t));
+    const double w = std::clamp(std::round(learned.weights[static_cast<std::size_t>(t)] * 100.0) / 100.0, -4.0, 4.0);
+    start[name] = w;
+    options.fixed.push_back(name);
+    std::printf(" %s=%g", name.c_str(), w);
+  }
+  std::printf("\n");
+  return start;
+}
+
+}  // namespace
+
 int run_tune(int argc, char** argv) {
   ListArgs lists(argc, argv, 2, {"--truth"});
-  const Args args(lists.argc(), lists.argv(), 1, {});
+  const Args args(lists.argc(), lists.argv(), 1, {"--learn-pair-weights"});
   args.allow_only(
       {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params", "--suite",
-       "--hold-out", "--source", "--roles"});
+       "--hold-out", "--source", "--roles", "--fixed",
+       "--learn-pair-weights"});
   if (!args.has("--method")) throw UsageError{"--method M is required"};
   if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
   const std::vector<std::string> names = parse_method_list(args.value("--method"));
@@ -31,6 +66,12 @@ int run_tune(int argc, char** argv) {
   if (max_eval < 1 || max_eval > 100000)
     throw UsageError{"--max-evaluations must be in [1, 100000]"};
   options.max_evaluations = static_cast<int>(max_eval);
+  if (args.has("--fixed")) {  // NAME,...: tuned parameters that stay at their start value
+    std::stringstream fixed_list(args.value("--fixed"));
+    for (std::string name; std::getline(fixed_list, name, ',');) {
+      if (!name.empty()) options.fixed.push_back(name);
+    }
+  }
 
   const std::vector<LoadedSource> sources = suite_sources(args, true);
   if (!sources.empty() && (!args.positional().empty() || lists.has("--truth")))
@@ -41,6 +82,11 @@ int run_tune(int argc, char** argv) {
   EffortModel model;
   const MethodContext context = method_context(args, names, model);
   const auto method = make_method(names.front());
+  for (const std::string& name : options.fixed) {
+    const std::vector<ParamSpec> specs = method->params();
+    if (std::none_of(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == name; }))
+      throw UsageError{"--fixed: method " + method->name() + " has no parameter '" + name + "'"};
+  }
   // --params FILE: the descent starts there (and parameters that are not tuned stay there).
   MethodParams start;
   if (args.has("--params")) {
@@ -50,6 +96,10 @@ int run_tune(int argc, char** argv) {
                                 "holds parameters of method " + given.method + ", not " + method->name());
     }
     start = given.params;
+  }
+  if (args.flag("--learn-pair-weights")) {
+    if (method->name() != "lma") throw UsageError{"--learn-pair-weights is for --method lma"};
+    start = learn_weights_into(resolve_params(*method, start), sources, takes, options, context);
   }
   const TuneResult r =
       sources.empty()
@@ -83,7 +133,9 @@ int run_tune(int argc, char** argv) {
   }
   for (const ParamSpec& p : method->params()) {
     std::printf("  %-18s %-10g %s%s\n", p.name.c_str(), r.params.at(p.name), p.unit.c_str(),
-                p.tuned ? "" : "  (not tuned)");
+                !p.tuned ? "  (not tuned)"
+                : std::find(options.fixed.begin(), options.fixed.end(), p.name) != options.fixed.end() ? "  (fixed)"
+                                                                                                     : "");
   }
   std::printf("wrote %s\n", args.value("--out").c_str());
   return 0;

@@ -542,7 +542,8 @@ TEST_CASE("editor document: CMU 86_01 in native and classifier frames") {
 
   EditorDocument doc;
   doc.reset(take);
-  ProposalSet set = compute_proposals(*take, nullptr, "velocity", {});
+  // velocity at its defaults before the benchmark (docs/benchmark_start.json): busier rows.
+  ProposalSet set = compute_proposals(*take, nullptr, "velocity", {{"boundary_speed", 1.0}, {"peak_speed", 3.0}});
   REQUIRE(set.rows.size() == 3);
   CHECK(set.rows[2].segments.size() >= 5);
   for (const ProposalRow& r : set.rows) {

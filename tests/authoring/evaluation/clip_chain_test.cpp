@@ -282,3 +282,12 @@ TEST_CASE("clip chain: the 60 fps perform-effort clip is resampled to the first 
   CHECK_THROWS_WITH_AS(chain_clips({slow, sample}, {}),
                        doctest::Contains("sample.bvh: skeleton differs"), InputError);
 }
+
+TEST_CASE("clip chain: a clip's label is the first part of its name without a digit") {
+  CHECK(clip_label("perform-effort/Picking_-1_0_1_1.bvh") == "Picking");
+  CHECK(clip_label("bandai1/dataset-1_bow_normal_001.bvh") == "bow");
+  CHECK(clip_label("bandai1/dataset-1_not-confident_001.bvh") == "not-confident");
+  CHECK(clip_label("cmu86/86_01.bvh") == "86");
+  CHECK(clip_label("take.bvh") == "take");
+  CHECK(clip_label("_x1.bvh") == "_x1");
+}

@@ -41,7 +41,10 @@ TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
   const auto lma = make_method("lma");
   const auto paper = make_method("lma-paper");
   const MethodEvaluation ours = evaluate_method(*lma, resolve_params(*lma, {}), takes, 0.5, context);
-  const MethodEvaluation theirs = evaluate_method(*paper, resolve_params(*paper, {}), takes, 0.5, context);
+  // lma-paper's threshold before the benchmark tuned it to 0.1 body units/s (where 86_01 has
+  // next to no candidate boundaries, and so no pairs to rank).
+  const MethodEvaluation theirs =
+      evaluate_method(*paper, resolve_params(*paper, {{"pruned_speed_threshold", 1.5}}), takes, 0.5, context);
   MESSAGE("pair AUC on 86_01: lma " << ours.pair_auc << " (" << ours.pairs << " pairs), lma-paper "
                                     << theirs.pair_auc << " (" << theirs.pairs << " pairs)");
   REQUIRE(std::isfinite(ours.pair_auc));

@@ -84,10 +84,11 @@ TEST_CASE("tune: the line sweep crosses a plateau the descent cannot see past") 
   auto objective = [](const MethodParams& p) { return std::abs(p.at("length_s") - 6.8) < 1e-6 ? 1.0 : 0.0; };
   TuneOptions descent_only;
   descent_only.line_search = false;
-  const TuneResult local = tune_params(*grid, resolve_params(*grid, {}), objective, descent_only);
+  const MethodParams start = resolve_params(*grid, {{"length_s", 2.0}, {"offset_s", 0.0}});
+  const TuneResult local = tune_params(*grid, start, objective, descent_only);
   CHECK(local.score == 0.0);
   CHECK(local.params.at("length_s") == 2.0);
-  const TuneResult swept = tune_params(*grid, resolve_params(*grid, {}), objective);
+  const TuneResult swept = tune_params(*grid, start, objective);
   CHECK(swept.score == 1.0);
   CHECK(swept.params.at("length_s") == doctest::Approx(6.8));
   CHECK(swept.params.at("offset_s") == 0.0);  // a tie never moves a parameter
@@ -102,11 +103,14 @@ TEST_CASE("tune: velocity improves its score on the synthetic sample take") {
   t.truth = sample.spans;
   const std::vector<EvalTake> takes{t};
   const auto v = make_method("velocity");
-  const TuneResult r = tune_method(*v, resolve_params(*v, {}), takes);
+  // From velocity's defaults before the benchmark chose them (docs/benchmark_start.json).
+  const MethodParams start = resolve_params(
+      *v, {{"boundary_speed", 1.0}, {"peak_speed", 3.0}, {"smooth_s", 0.1}, {"merge_threshold_s", 0.3}});
+  const TuneResult r = tune_method(*v, start, takes);
   MESSAGE("velocity on the synthetic take: " << r.start_score << " -> " << r.score << " in "
                                              << r.evaluations << " evaluations");
   // The scripted motions start and end at rest, so tuned speed thresholds find a quarter of
-  // the 22 spans more than the defaults do (measured: -8 -> 11.5).
+  // the 22 spans more than those defaults do (measured: -8 -> 11.5).
   CHECK(r.score > r.start_score + 0.25 * static_cast<double>(t.truth.size()));
   CHECK(score_method(*v, r.params, takes, 0.5).similarity() == doctest::Approx(r.score));
 }

@@ -92,7 +92,8 @@ TEST_CASE("kcs: in-line segments end at the displacement peaks of the swings") {
   // Six back-to-back 1 s swings between two extremes: the limb centroid is furthest from where
   // a swing began at the swing's end, frames 30, 60, ... 180.
   const BodyTracks tracks = stroke_take({0.0, 1.0, 2.0, 3.0, 4.0, 5.0}, 6.0);
-  const std::vector<Segment> segs = run("kcs", tracks, {});
+  // min_swing 0.5 body units (the shipped 2.0 asks for wider swings than these).
+  const std::vector<Segment> segs = run("kcs", tracks, {{"min_swing", 0.5}});
   REQUIRE(segs.size() == 6);
   for (int k = 0; k < 6; ++k) {
     CAPTURE(k);
@@ -109,7 +110,7 @@ TEST_CASE("kcs: no peak within the cap moves the start on, so segments need not 
   // Still for 3 s, then one swing: starts in the still part find no peak of 0.5 within the
   // 1 s cap until the start is within reach of the swing's end.
   const BodyTracks tracks = stroke_take({3.0}, 4.5);
-  const std::vector<Segment> segs = run("kcs", tracks, {{"max_length_s", 1.5}});
+  const std::vector<Segment> segs = run("kcs", tracks, {{"max_length_s", 1.5}, {"min_swing", 0.5}});
   REQUIRE(!segs.empty());
   CHECK(segs.front().start_frame30 > 30);
   CHECK(std::abs(segs.front().end_frame30 - 120) <= 1);

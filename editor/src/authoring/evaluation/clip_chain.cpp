@@ -112,6 +112,14 @@ void append_transition(std::vector<LocalTransform>& out, const LocalTransform* a
 
 std::string clip_label(const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
+  std::size_t begin = 0;
+  while (begin < stem.size()) {  // the first part without a digit names the motion
+    const std::size_t end = std::min(stem.find('_', begin), stem.size());
+    const std::string part = stem.substr(begin, end - begin);
+    if (!part.empty() && std::none_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return part;
+    begin = end + 1;
+  }
   const std::size_t cut = stem.find('_');
   return cut == std::string::npos || cut == 0 ? stem : stem.substr(0, cut);
 }

@@ -19,7 +19,8 @@ TuneResult tune_params(const SegmentationMethod& method, const MethodParams& sta
                        const TuneOptions& options) {
   std::vector<ParamSpec> tuned;
   for (const ParamSpec& p : method.params()) {
-    if (p.tuned && p.step > 0.0 && p.max_value > p.min_value) tuned.push_back(p);
+    const bool fixed = std::find(options.fixed.begin(), options.fixed.end(), p.name) != options.fixed.end();
+    if (p.tuned && !fixed && p.step > 0.0 && p.max_value > p.min_value) tuned.push_back(p);
   }
   std::map<std::vector<double>, double> cache;  // tuned values -> objective
   TuneResult result;

@@ -14,10 +14,11 @@ class GridMethod final : public SegmentationMethod {
   std::string description() const override {
     return "floor: back-to-back segments of one tuned length from a tuned offset (reads no motion)";
   }
+  // Defaults: the method tuned on all four tuned sources of docs/benchmark.md (its "all" fold).
   std::vector<ParamSpec> params() const override {
     return {
-        {"length_s", 2.0, 0.3, 10.0, 0.5, "s", "length of every segment"},
-        {"offset_s", 0.0, 0.0, 10.0, 0.25, "s", "start of the first segment"},
+        {"length_s", 5.3, 0.3, 10.0, 0.5, "s", "length of every segment"},
+        {"offset_s", 0.0625, 0.0, 10.0, 0.25, "s", "start of the first segment"},
     };
   }
 

@@ -23,9 +23,11 @@ class KcsMethod final : public PerLimbMethod {
   }
 
  protected:
+  double merge_threshold_default() const override { return 0.6; }
+  // Defaults: the method tuned on all four tuned sources of docs/benchmark.md (its "all" fold).
   std::vector<ParamSpec> limb_params() const override {
     return {
-        {"min_swing", 0.5, 0.02, 5.0, 0.25, "body units",
+        {"min_swing", 2.0, 0.02, 5.0, 0.25, "body units",
          "a local maximum ends a segment only when the centroid is this far from the start"},
         {"window_s", 0.2, 0.0, 1.0, 0.1, "s",
          "a local maximum must be the largest distance within this much time either side"},

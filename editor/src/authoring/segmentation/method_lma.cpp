@@ -33,13 +33,14 @@ class LmaMethod : public PerLimbMethod {
     search.tuned = false;
     return {
         search,
-        {"sigma_frames", 2.0, 0.0, 15.0, 1.0, "frames at 30 Hz", "Gaussian smoothing of the start/end scores"},
-        {"rise_threshold", 0.0, 0.0, 2.0, 0.02, "deviation (L1 of 12 outputs)",
+        {"sigma_frames", 5.0, 0.0, 15.0, 1.0, "frames at 30 Hz", "Gaussian smoothing of the start/end scores"},
+        {"rise_threshold", 0.08, 0.0, 2.0, 0.02, "deviation (L1 of 12 outputs)",
          "keep a score minimum only when the score rises by more than this after it"},
-        {"pruned_speed_threshold", 1.5, 0.1, 10.0, 0.5, "body units/s",
+        {"pruned_speed_threshold", 0.1, 0.1, 10.0, 0.5, "body units/s",
          "pruned search: speed minima of the end effector below this are candidate boundaries"},
     };
   }
+  double merge_threshold_default() const override { return 0.5; }
 
   std::vector<Segment> segment_limb(const LimbInput& limb, const MethodParams& params) const override {
     return analyse(limb, params).segments;
@@ -79,7 +80,7 @@ class ScoredLmaMethod : public SegmentationMethod {
   std::string description() const override {
     return "labanseg default: the paper's shift ensemble and pruned search over arms and legs, a "
            "pair score of speed-minimum depth and Effort change points, global interval decoder "
-           "(docs/quality.md)";
+           "(docs/benchmark.md)";
   }
 
   std::vector<ParamSpec> params() const override {
@@ -88,7 +89,7 @@ class ScoredLmaMethod : public SegmentationMethod {
                      "0 = pruned search over end-effector speed minima [4.2], 1 = every segment 20-100 frames"};
     search.tuned = false;
     specs.push_back(search);
-    specs.push_back({"pruned_speed_threshold", 1.5, 0.1, 10.0, 0.5, "body units/s",
+    specs.push_back({"pruned_speed_threshold", 0.75, 0.1, 10.0, 0.5, "body units/s",
                      "pruned search: speed minima of the end effector below this are candidate boundaries"});
     specs.push_back({"pruned_speed_fraction", 0.0, 0.0, 1.0, 0.05, "of the limb's 95th-percentile speed",
                      "when > 0: the pruned search's threshold calibrated on the take, this fraction of the limb's "
@@ -116,11 +117,11 @@ class ScoredLmaMethod : public SegmentationMethod {
                       "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"};
     decoder.tuned = false;
     specs.push_back(decoder);
-    specs.push_back({"select_threshold", 0.0, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
+    specs.push_back({"select_threshold", 0.5, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
                      "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
-    // Default chosen on the tuning take of docs/quality.md (the throwing chain): the smallest gate
+    // Default chosen on the throwing chain of an earlier report (issue 6): the smallest gate
     // at which its similarity stops improving (0 -> -3.5, 1 -> -1.0, 2, 3, 4 -> 0.0).
-    // Held fixed while tuning (as the limb count is) so that docs/quality.md can ablate it.
+    // Held fixed while tuning (as the limb count is) so that the benchmark can ablate it.
     ParamSpec gate{"min_peak_speed", 2.0, 0.0, 10.0, 0.5, "body units/s",
                    "decoder 1: a pair is eligible only when its limb's end effector reaches this speed inside it "
                    "(0 = off); keeps still limbs (legs during arm gestures) from proposing motions"};
@@ -133,7 +134,7 @@ class ScoredLmaMethod : public SegmentationMethod {
                      "decoder 0: Gaussian smoothing of the start/end scores"});
     specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
                      "decoder 0: keep a score minimum only when the score rises by more than this after it"});
-    // Held fixed while tuning; docs/quality.md ablates longer candidates (they lost on the chains).
+    // Held fixed while tuning; docs/benchmark.md ablates longer candidates with a length prior.
     ParamSpec max_length{"max_length_s", kMaxSegmentFrames / 30.0, 1.0, 10.0, 0.5, "s",
                          "longest candidate segment (the paper's 3.33 s); longer ones cost quadratically more pairs"};
     max_length.tuned = false;
@@ -222,6 +223,33 @@ class ScoredLmaMethod : public SegmentationMethod {
     return computed;
   }
 
+  // lma_pair_samples() (lma_segmenter.h): every term computed (weight 1 where `params` has 0,
+  // which changes no candidate), then standardised over all limbs' candidates.
+  std::vector<PairSample> samples(const SegmentationInput& input, const MethodParams& params) const {
+    MethodParams all = params;
+    for (int t = 0; t < kPairTermCount; ++t) {
+      double& w = all[std::string("w_") + pair_term_name(static_cast<PairTerm>(t))];
+      if (w == 0.0) w = 1.0;
+    }
+    PairTerms terms;
+    const std::vector<LimbScore> limbs = score_limbs(input, all, &terms);
+    std::array<std::vector<double>, kPairTermCount> z;
+    for (std::size_t t = 0; t < z.size(); ++t) z[t] = standardized_term(terms[t]);
+    const double gate = activity_gate(limbs, params);
+    std::vector<PairSample> out;
+    for (const LimbScore& l : limbs) {
+      for (std::size_t c = 0; c < l.analysis.candidates.size(); ++c) {
+        PairSample s;
+        s.start_frame30 = l.analysis.candidates[c].first;
+        s.end_frame30 = l.analysis.candidates[c].last;
+        s.eligible = l.peak_speed[c] >= gate;
+        for (std::size_t t = 0; t < z.size(); ++t) s.z[t] = z[t][out.size()];
+        out.push_back(s);
+      }
+    }
+    return out;
+  }
+
   // speculate_lma_analyses() (lma_segmenter.h).
   std::size_t speculate(const SegmentationInput& input, const MethodParams& params, double reach,
                         const std::atomic<bool>* cancel) const {
@@ -289,15 +317,21 @@ class ScoredLmaMethod : public SegmentationMethod {
   };
 
   static double default_weight(PairTerm term) {
+    // Learned from truth (docs/benchmark.md, row lma_learned_weights, fold "all"): a logistic
+    // regression of "the pair matches a truth span" on the standardised terms over the 6,729
+    // eligible candidate pairs of the four tuned sources (656 matching), each source weighing
+    // alike (`labanseg tune --suite ... --learn-pair-weights`). Held out, these weights beat the
+    // hand-chosen ones (depth 0.5, body_depth 0.5, effort_contrast 1, posture 0.5) on three of
+    // the four sources; the length term is off (its ablation lost held out).
     switch (term) {
-      // Chosen by pair AUC on dev truth (docs/quality.md): the terms that raised it. The depth
-      // weight is shared half and half between the limb's own speed and the whole body's: pair
-      // AUC (defaults, held-out model) 0.867 / 0.869 / 0.648 -> 0.878 / 0.869 / 0.733 on the
-      // throwing chain / waving chain / 86_01.
-      case PairTerm::kDepth: return 0.5;
-      case PairTerm::kBodyDepth: return 0.5;
-      case PairTerm::kEffortContrast: return 1.0;
-      case PairTerm::kPosture: return 0.5;
+      case PairTerm::kDepth: return -0.18;
+      case PairTerm::kSingle: return -0.03;
+      case PairTerm::kPosture: return 1.11;
+      case PairTerm::kEffortChange: return 0.23;
+      case PairTerm::kEffortContrast: return 0.62;
+      case PairTerm::kLabelAgreement: return 0.04;
+      case PairTerm::kDeviation: return -0.35;
+      case PairTerm::kBodyDepth: return 0.4;
       default: return 0.0;
     }
   }
@@ -467,7 +501,9 @@ class ScoredLmaMethod : public SegmentationMethod {
     return entry;
   }
 
-  std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params) const {
+  // `terms_out` (optional) receives every limb's terms, limb after limb as the scores are.
+  std::vector<LimbScore> score_limbs(const SegmentationInput& input, const MethodParams& params,
+                                     PairTerms* terms_out = nullptr) const {
     if (input.effort_model == nullptr) throw InputError("method lma needs an Effort model (--model FILE)");
     const BodyTracks& tracks = require_tracks(input, name());
     PairWeights weights{};
@@ -509,6 +545,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     // z-scores over every limb's candidates together, so that a limb that hardly moves (a leg
     // during arm gestures) does not get its own best candidates inflated to the arms' level.
     const std::vector<double> score = combine_pair_terms(all_terms, weights);
+    if (terms_out != nullptr) *terms_out = all_terms;
     std::size_t offset = 0;
     for (LimbScore& l : out) {
       const std::size_t n = l.analysis.candidates.size();
@@ -551,6 +588,15 @@ class ScoredLmaMethod : public SegmentationMethod {
     return peaks;
   }
 
+  // The decoder's activity gate, body units/s: min_peak_speed, or when min_peak_fraction > 0
+  // that share of the fastest limb's speed scale (calibrated on the take).
+  static double activity_gate(const std::vector<LimbScore>& limbs, const MethodParams& params) {
+    if (param(params, "min_peak_fraction") <= 0.0) return param(params, "min_peak_speed");
+    double scale = 0.0;
+    for (const LimbScore& l : limbs) scale = std::max(scale, l.speed_scale);
+    return param(params, "min_peak_fraction") * scale;
+  }
+
   mutable std::mutex cache_mutex_;
   mutable std::vector<CacheEntry> cache_;
   mutable std::vector<std::shared_ptr<FeatureCacheSlot>> feature_caches_;
@@ -578,12 +624,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::vector<Segment> out;
     if (param(params, "decoder") >= 0.5) {
       const double threshold = param(params, "select_threshold");
-      double min_peak = param(params, "min_peak_speed");
-      if (param(params, "min_peak_fraction") > 0.0) {  // calibrated: a share of the fastest limb's scale
-        double scale = 0.0;
-        for (const LimbScore& l : limbs) scale = std::max(scale, l.speed_scale);
-        min_peak = param(params, "min_peak_fraction") * scale;
-      }
+      const double min_peak = activity_gate(limbs, params);
       std::vector<WeightedInterval> intervals;
       std::vector<std::pair<std::size_t, std::size_t>> source;  // (limb, candidate)
       for (std::size_t k = 0; k < limbs.size(); ++k) {
@@ -654,6 +695,10 @@ std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input,
 std::size_t warm_lma_range_features(const SegmentationInput& input, const MethodParams& params,
                                     const std::atomic<bool>* cancel) {
   return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->warm(input, params, cancel);
+}
+
+std::vector<PairSample> lma_pair_samples(const SegmentationInput& input, const MethodParams& params) {
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->samples(input, params);
 }
 
 std::size_t speculate_lma_analyses(const SegmentationInput& input, const MethodParams& params, double reach,

@@ -76,16 +76,18 @@ class PcaMethod final : public PerLimbMethod {
   }
 
  protected:
+  double merge_threshold_default() const override { return 0.4; }
+  // Defaults: the method tuned on all four tuned sources of docs/benchmark.md (its "all" fold).
   std::vector<ParamSpec> limb_params() const override {
     return {
-        {"k_sigma", 3.0, 0.25, 10.0, 0.5, "standard deviations",
+        {"k_sigma", 3.75, 0.25, 10.0, 0.5, "standard deviations",
          "cut when the error derivative exceeds the mean of the earlier ones by this many "
          "deviations"},
-        {"tau", 0.9, 0.5, 0.995, 0.02, "fraction",
+        {"tau", 0.89, 0.5, 0.995, 0.02, "fraction",
          "the subspace keeps this share of the variance of the segment's first frames"},
-        {"init_s", 2.0, 0.2, 5.0, 0.25, "s",
+        {"init_s", 2.5, 0.2, 5.0, 0.25, "s",
          "frames that fix the subspace dimension (Barbic: 240 at 120 Hz)"},
-        {"lag_s", 0.5, 0.1, 2.0, 0.1, "s",
+        {"lag_s", 0.6, 0.1, 2.0, 0.1, "s",
          "error derivative lag: d_i = e_i - e_(i-lag) (Barbic: 60 at 120 Hz)"},
         max_length_cap(
             "no cut within this of the start: the start moves one frame on (300 frames at 30 Hz)"),

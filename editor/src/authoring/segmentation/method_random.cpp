@@ -25,6 +25,8 @@ class RandomMethod final : public PerLimbMethod {
   }
 
  protected:
+  double merge_threshold_default() const override { return 0.4; }
+  // Defaults: the method tuned on all four tuned sources of docs/benchmark.md (its "all" fold).
   std::vector<ParamSpec> limb_params() const override {
     ParamSpec seed{"seed", 1.0, 0.0, 1e9, 1.0, "", "random seed (whole number)"};
     seed.tuned = false;
@@ -37,7 +39,7 @@ class RandomMethod final : public PerLimbMethod {
                      "standard deviation of the Gaussian smoothing the speed"};
     smooth.tuned = false;
     return {
-        {"keep_fraction", 0.3, 0.02, 1.0, 0.1, "fraction",
+        {"keep_fraction", 0.02, 0.02, 1.0, 0.1, "fraction",
          "chance that a speed minimum is chosen as a boundary"},
         seed,
         smooth,

@@ -29,13 +29,15 @@ class VelocityMethod final : public PerLimbMethod {
   }
 
  protected:
+  double merge_threshold_default() const override { return 0.2; }
+  // Defaults: the method tuned on all four tuned sources of docs/benchmark.md (its "all" fold).
   std::vector<ParamSpec> limb_params() const override {
     return {
-        {"boundary_speed", 1.0, 0.0, 20.0, 0.5, "body units/s",
+        {"boundary_speed", 0.5, 0.0, 20.0, 0.5, "body units/s",
          "a local minimum of the end effector's speed is a boundary when the speed is below this"},
-        {"peak_speed", 3.0, 0.0, 40.0, 1.0, "body units/s",
+        {"peak_speed", 3.75, 0.0, 40.0, 1.0, "body units/s",
          "a segment between two boundaries is kept when its peak speed exceeds this"},
-        {"smooth_s", 0.1, 0.0, 0.5, 0.05, "s",
+        {"smooth_s", 0.15, 0.0, 0.5, 0.05, "s",
          "standard deviation of the Gaussian smoothing the speed"},
     };
   }

@@ -166,19 +166,28 @@ PairTerms compute_pair_terms(const PairTermInput& input) {
   return terms;
 }
 
+std::vector<double> standardized_term(const std::vector<double>& term) {
+  const std::size_t n = term.size();
+  std::vector<double> z(n, 0.0);
+  if (n == 0) return z;
+  double mean = 0.0;
+  for (double v : term) mean += v;
+  mean /= static_cast<double>(n);
+  double var = 0.0;
+  for (double v : term) var += (v - mean) * (v - mean);
+  const double sd = std::sqrt(var / static_cast<double>(n));
+  if (!(sd > 1e-12)) return z;
+  for (std::size_t c = 0; c < n; ++c) z[c] = (term[c] - mean) / sd;
+  return z;
+}
+
 std::vector<double> combine_pair_terms(const PairTerms& terms, const PairWeights& weights) {
   const std::size_t n = terms[0].size();
   std::vector<double> score(n, 0.0);
   for (std::size_t t = 0; t < terms.size(); ++t) {
     if (weights[t] == 0.0 || terms[t].size() != n || n == 0) continue;
-    double mean = 0.0;
-    for (double v : terms[t]) mean += v;
-    mean /= static_cast<double>(n);
-    double var = 0.0;
-    for (double v : terms[t]) var += (v - mean) * (v - mean);
-    const double sd = std::sqrt(var / static_cast<double>(n));
-    if (!(sd > 1e-12)) continue;
-    for (std::size_t c = 0; c < n; ++c) score[c] += weights[t] * (terms[t][c] - mean) / sd;
+    const std::vector<double> z = standardized_term(terms[t]);
+    for (std::size_t c = 0; c < n; ++c) score[c] += weights[t] * z[c];
   }
   return score;
 }

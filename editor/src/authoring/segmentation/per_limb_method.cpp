@@ -38,7 +38,7 @@ std::vector<ParamSpec> PerLimbMethod::params() const {
   arm.tuned = false;
   specs.push_back(arm);
   specs.push_back(
-      {"merge_threshold_s", 0.3, 0.0, 1.5, 0.1, "s",
+      {"merge_threshold_s", merge_threshold_default(), 0.0, 1.5, 0.1, "s",
        "segments of two limbs whose both boundaries are this close become their average"});
   return specs;
 }

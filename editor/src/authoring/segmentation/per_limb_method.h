@@ -33,6 +33,8 @@ class PerLimbMethod : public SegmentationMethod {
 
  protected:
   virtual std::vector<ParamSpec> limb_params() const = 0;
+  // The default of the shared merge_threshold_s (s): each method's own (docs/benchmark.md).
+  virtual double merge_threshold_default() const { return 0.3; }
   // Segments of one limb, ordered by start (30 Hz frames).
   virtual std::vector<Segment> segment_limb(const LimbInput& limb,
                                             const MethodParams& params) const = 0;

@@ -59,9 +59,10 @@ struct ClipChain {
   std::vector<TruthSpan> truth() const;
 };
 
-// The label a clip gets in the truth: its file name without folder and extension, up to the
-// first '_' ("perform-effort/Picking_-1_0_1_1.bvh" -> "Picking"), the whole stem when it has
-// no '_'.
+// The label a clip gets in the truth: the first '_'-separated part of its file name (without
+// folder and extension) that holds no digit ("perform-effort/Picking_-1_0_1_1.bvh" -> "Picking",
+// "bandai1/dataset-1_bow_normal_001.bvh" -> "bow"); the part before the first '_' when every
+// part holds a digit ("86_01.bvh" -> "86"), the whole stem when it has no '_'.
 std::string clip_label(const std::string& path);
 
 // Chains `clips` (at least one; labels from clip_label(Take::source)). Throws InputError

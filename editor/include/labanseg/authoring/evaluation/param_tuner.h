@@ -12,13 +12,14 @@
 //    the current score strictly (the lowest such value on a tie). When the sweep moved
 //    anything, descend again from there, then sweep again. The similarity score is a step
 //    function of most parameters: the descent's +-step moves see a plateau and stop, the sweep
-//    looks across it (docs/quality.md: `lma`'s select_threshold has a narrow peak at 3 behind a
+//    looks across it (issue 6: `lma`'s select_threshold has a narrow peak at 3 behind a
 //    flat 0-2.5). The sweep only accepts strict gains, so it never ends below the descent.
 // Both stop after `max_evaluations` distinct objective evaluations. Parameters with
-// `tuned == false` never move.
+// `tuned == false`, and those named in TuneOptions::fixed, never move.
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "labanseg/authoring/evaluation/evaluation.h"
@@ -31,6 +32,9 @@ struct TuneOptions {
   int max_evaluations = 400;  // objective evaluations, including the start
   double min_step_fraction = 1.0 / 8.0;
   bool line_search = true;    // stage 2; false = the descent alone
+  // Tuned parameters held at their start value anyway (an ablation row that keeps an option
+  // off: `labanseg tune --fixed NAME,...`).
+  std::vector<std::string> fixed;
 };
 
 constexpr int kMaxLinePoints = 32;  // values per parameter in one line-search sweep

@@ -4,7 +4,7 @@
 // paper's 5.2. Their original 39 features read joints our role map does not have (fingers,
 // toes, clavicles); this is the documented subset our role joints support, with thresholds in
 // body units (BodyTracks::body_scale_m, ~ one upper-arm length) in place of their humerus
-// lengths. The list, with each rule, is relational_feature_list() (docs/evaluation.md prints it).
+// lengths. The list, with each rule, is relational_feature_list() (`labanseg eval --list-features` prints it).
 //
 // Frames are BodyTracks' 30 Hz frames. Relations of position use the body frame (sternum at
 // the origin, body's left at +X, facing +Z, Y up); relations of speed use world positions

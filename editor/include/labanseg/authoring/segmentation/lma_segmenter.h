@@ -3,11 +3,13 @@
 // segments. Everything the heatmap picture and the editor show comes from here.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <exception>
 #include <vector>
 
+#include "labanseg/authoring/segmentation/pair_score.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "labanseg/runtime/boundary_detector.h"
 #include "labanseg/runtime/effort_model.h"
@@ -121,6 +123,17 @@ LmaOptions lma_options(const MethodParams& params, int threads);
 // segments. Throws InputError as SegmentationMethod::segment() does.
 std::vector<LmaLimbAnalysis> lma_scored_analyses(const SegmentationInput& input, const MethodParams& params,
                                                  std::vector<Segment>* segments = nullptr);
+
+// Every candidate pair `lma` scores on the take with `params`, with each pair-score term
+// standardised over the take's candidates as the score combines them (every term, whatever its
+// weight in `params`), for learning the weights from truth (pair_weight_learning.h).
+struct PairSample {
+  int start_frame30 = 0;  // inclusive
+  int end_frame30 = 0;
+  bool eligible = true;  // passes the decoder's activity gate (min_peak_speed / min_peak_fraction)
+  std::array<double, kPairTermCount> z{};  // by PairTerm
+};
+std::vector<PairSample> lma_pair_samples(const SegmentationInput& input, const MethodParams& params);
 
 // For `lma` on a take segmented repeatedly (input.repeated): fills each selected limb's range
 // cache (warm_limb_lma) for an analysis with `params`, so that segmenting with them later

@@ -3,7 +3,7 @@
 // of the pruned search) is a motion an animator would cut. Each term is a number per candidate,
 // higher = more likely; combine_pair_terms() z-scores each term over the candidates it is given
 // and takes a weighted sum (the `lma` method gives it every limb's candidates of a take at once).
-// Which terms carry information is measured by the pair AUC (docs/quality.md), not assumed.
+// Which terms carry information is measured by the pair AUC (docs/benchmark.md, per source), not assumed.
 //
 // Terms (the body units are those of body_frame.h; speeds in body units per second):
 //   depth            log((peak + e) / (max(s_a, s_b) + e)): the limb is still at both
@@ -99,5 +99,8 @@ std::vector<double> effort_change_points(const BoundaryEffort& effort);
 // Per term, (value - mean) / std over the candidates (0 when std is 0), times its weight,
 // summed. Terms with weight 0 are skipped. One score per candidate.
 std::vector<double> combine_pair_terms(const PairTerms& terms, const PairWeights& weights);
+
+// One term's (value - mean) / std over its candidates; every entry 0 when std is 0.
+std::vector<double> standardized_term(const std::vector<double>& term);
 
 }  // namespace labanseg
