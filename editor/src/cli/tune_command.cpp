@@ -27,8 +27,10 @@ namespace {
 // range; the weights are then fixed, so the descent tunes the thresholds around them.
 MethodParams learn_weights_into(MethodParams start, const std::vector<LoadedSource>& sources,
                                 const std::vector<EvalTake>& takes, TuneOptions& options, const MethodContext& context) {
-  std::vector<LoadedSource> data = sources;
-  if (data.empty()) data.push_back(LoadedSource{"takes", takes, 0});
+  // TAKE... without --suite: the takes as one source (copied only then).
+  const std::vector<LoadedSource> as_source =
+      sources.empty() ? std::vector<LoadedSource>{LoadedSource{"takes", takes, 0}} : std::vector<LoadedSource>{};
+  const std::vector<LoadedSource>& data = sources.empty() ? as_source : sources;
   // Every term, except the length term when its weight starts at 0 (an ablation of its own).
   PairTermMask use;
   use.fill(true);

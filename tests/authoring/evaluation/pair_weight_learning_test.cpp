@@ -26,8 +26,9 @@ double auc_with(const LoadedSource& source, const MethodParams& params, const Pa
       double s = 0.0;
       for (std::size_t k = 0; k < w.size(); ++k) s += w[k] * p.z[k];
       const TimeSpan span{p.start_frame30 / t.tracks.fps, p.end_frame30 / t.tracks.fps};
-      bool hit = false;
-      for (const TruthSpan& m : t.truth) hit = hit || spans_match({m.start_s, m.end_s}, span, 0.5);
+      std::vector<TimeSpan> truth;
+      for (const TruthSpan& m : t.truth) truth.push_back({m.start_s, m.end_s});
+      const bool hit = matches_any(truth, span, 0.5);
       scores.push_back(s);
       positive.push_back(hit ? 1 : 0);
     }

@@ -74,6 +74,13 @@ MatchCounts score_segments(const std::vector<Segment>& segments,
   return total;
 }
 
+bool matches_any(const std::vector<TimeSpan>& truth, const TimeSpan& span, double tolerance_s) {
+  for (const TimeSpan& m : truth) {
+    if (spans_match(m, span, tolerance_s)) return true;
+  }
+  return false;
+}
+
 MatchCounts score_method(const SegmentationMethod& method, const MethodParams& params,
                          const std::vector<EvalTake>& takes, double tolerance_s,
                          const MethodContext& context) {
@@ -123,8 +130,7 @@ MethodEvaluation evaluate_method(const SegmentationMethod& method, const MethodP
     const std::vector<TimeSpan> manual = truth_time_spans(t.truth);
     for (const ScoredPair& p : method.candidate_pairs(input, params)) {
       const TimeSpan span{p.start_frame30 / t.tracks.fps, p.end_frame30 / t.tracks.fps};
-      bool hit = false;
-      for (const TimeSpan& m : manual) hit = hit || spans_match(m, span, tolerance_s);
+      const bool hit = matches_any(manual, span, tolerance_s);
       scores.push_back(p.score);
       positive.push_back(hit ? 1 : 0);
       ev.positive_pairs += hit ? 1 : 0;

@@ -46,7 +46,7 @@ LearnedPairWeights learn_pair_weights(const std::vector<LoadedSource>& sources, 
         }
         s.x[kPairTermCount] = 1.0;
         const TimeSpan span{p.start_frame30 / t.tracks.fps, p.end_frame30 / t.tracks.fps};
-        for (const TimeSpan& m : truth) s.y = s.y > 0.0 || spans_match(m, span, tolerance_s) ? 1.0 : 0.0;
+        s.y = matches_any(truth, span, tolerance_s) ? 1.0 : 0.0;
         positives += s.y > 0.0 ? 1 : 0;
         samples.push_back(s);
       }

@@ -49,6 +49,10 @@ MatchCounts score_segments(const std::vector<Segment>& segments,
                            const std::vector<TruthSpan>& truth, double tolerance_s,
                            double fps = 30.0);
 
+// True when `span` matches any of `truth` within the tolerance (spans_match): the label of a
+// candidate pair for the pair AUC and for learning the pair weights.
+bool matches_any(const std::vector<TimeSpan>& truth, const TimeSpan& span, double tolerance_s);
+
 // Summed counts of `method` with `params` over every take (the tuner's objective).
 MatchCounts score_method(const SegmentationMethod& method, const MethodParams& params,
                          const std::vector<EvalTake>& takes, double tolerance_s,
