@@ -38,6 +38,7 @@ if(LABANSEG_BUILD_EDITOR)
   labanseg_concern_tests(segmentation labanseg::segmentation labanseg::effort)
   labanseg_concern_tests(evaluation labanseg::evaluation)
   labanseg_concern_tests(export labanseg::export nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  labanseg_concern_tests(batch labanseg::batch)
   labanseg_concern_tests(document labanseg::document labanseg::effort nlohmann_json::nlohmann_json)
   # Command-line behaviour (exit codes, one-line errors) is tested by scripts in cli/.
   file(GLOB CLI_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh")

@@ -11,10 +11,11 @@ labanseg_add_concern(evaluation USES segmentation effort)
 labanseg_add_concern(export USES segmentation
   PRIVATE_LIBS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 labanseg_add_concern(document USES export PRIVATE_LIBS nlohmann_json::nlohmann_json)
+labanseg_add_concern(batch USES segmentation PRIVATE_LIBS nlohmann_json::nlohmann_json)
 
 # labanseg::authoring: every concern, for the programs on top (CLI, editor app, plugin, samples).
 add_library(labanseg_authoring INTERFACE)
 add_library(labanseg::authoring ALIAS labanseg_authoring)
 target_link_libraries(labanseg_authoring INTERFACE
-  labanseg::document labanseg::evaluation labanseg::export labanseg::segmentation labanseg::effort
+  labanseg::batch labanseg::document labanseg::evaluation labanseg::export labanseg::segmentation labanseg::effort
   labanseg::picture labanseg::io)

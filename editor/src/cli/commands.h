@@ -20,5 +20,6 @@ int run_effort(int argc, char** argv);
 double bench_effort_training(const std::string& data_dir);
 int run_export(int argc, char** argv);
 int run_chain(int argc, char** argv);
+int run_batch(int argc, char** argv);
 
 }  // namespace labanseg::cli

@@ -14,6 +14,7 @@ struct Command {
   const char* name;
   int (*run)(int argc, char** argv);
   const char* usage;
+  int usage_exit = 2;  // exit code for a bad command line (batch: 1, as schedulers expect; 2 = takes failed)
 };
 
 const Command kCommands[] = {
@@ -38,6 +39,11 @@ const Command kCommands[] = {
     {"export", labanseg::cli::run_export,
      "export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE] [--state-machine IN.json] [--sidecar OUT.json]\n"
      "                   [--asf FILE.asf] --out FILE.glb   accepted segments as glTF clips + state machine (docs/export.md)"},
+    {"batch", labanseg::cli::run_batch,
+     "batch INPUT... --out DIR [--method M] [--params FILE] [--model MODEL] [--search pruned|dense] [--arm left|right|both] [--roles FILE.json]\n"
+     "                   [--shard I/N | --shard-count N] [--jobs K] [--threads N] [--heatmaps] | batch --merge DIR\n"
+     "                   a library of takes (files, folders, manifests): segments JSON per take, DIR/summary.csv/.json; resumable, sharded (docs/batch.md)",
+     1},
 };
 
 void print_help() {
@@ -62,7 +68,7 @@ int main(int argc, char** argv) {
       return c.run(argc, argv);
     } catch (const labanseg::cli::UsageError& e) {
       std::fprintf(stderr, "labanseg %s: %s\nusage: labanseg %s\n", c.name, e.message.c_str(), c.usage);
-      return 2;
+      return c.usage_exit;
     } catch (const labanseg::InputError& e) {
       std::fprintf(stderr, "labanseg %s: %s\n", c.name, e.what());
       return 1;

@@ -11,6 +11,7 @@
 
 #include <stb/stb_image_write.h>
 
+#include "labanseg/authoring/io/atomic_write.h"
 #include "labanseg/authoring/io/input_error.h"
 
 namespace labanseg {
@@ -236,9 +237,15 @@ void Canvas::text(int x, int y, const std::string& s, Rgb c, int scale, TextAlig
 }
 
 void Canvas::write_png(const std::string& path) const {
-  if (!stbi_write_png(path.c_str(), width_, height_, 3, pixels_.data(), width_ * 3)) {
-    throw InputError::in_file(path, "cannot write the PNG");
+  // Encoded in memory, then written atomically: a reader (or a killed batch) never sees half a PNG.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, width_, height_, 3, pixels_.data(), width_ * 3)) {
+    throw InputError::in_file(path, "cannot encode the PNG");
   }
+  write_file_atomically(path, png);
 }
 
 // [SECTION] Axes

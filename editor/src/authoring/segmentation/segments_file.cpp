@@ -15,16 +15,16 @@ namespace labanseg {
 namespace {
 constexpr const char* kFormat = "labanseg-segments";
 constexpr int kVersion = 1;
+}  // namespace
 
-// Index (0 indulging, 1 neutral, 2 condensing) of the largest of three outputs.
-int winning_element(const float* outputs3) {
+int winning_element(const Segment& segment, EffortFactor factor) {
+  const float* outputs3 = &segment.effort[static_cast<std::size_t>(static_cast<int>(factor) * kEffortElementCount)];
   int best = 0;
   for (int e = 1; e < kEffortElementCount; ++e) {
     if (outputs3[e] > outputs3[best]) best = e;
   }
   return best;
 }
-}  // namespace
 
 SegmentsFile make_segments_file(const std::string& take_path, const BodyTracks& tracks,
                                 const std::string& method, const MethodParams& params,
@@ -76,8 +76,7 @@ std::string segments_to_json(const SegmentsFile& file) {
         const EffortFactor factor = static_cast<EffortFactor>(f);
         const float* o = &s.segment.effort[static_cast<std::size_t>(f * 3)];
         js["effort"][effort_factor_name(factor)] = {o[0], o[1], o[2]};
-        js["elements"][effort_factor_name(factor)] =
-            effort_element_name(factor, winning_element(o));
+        js["elements"][effort_factor_name(factor)] = effort_element_name(factor, winning_element(s.segment, factor));
       }
     }
     j["segments"].push_back(js);

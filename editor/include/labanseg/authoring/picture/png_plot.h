@@ -53,7 +53,8 @@ class Canvas {
   static int text_width(const std::string& s, int scale = 1);
   static int text_height(int scale = 1) { return 8 * scale; }
 
-  // Writes the canvas as a PNG; throws InputError when the file cannot be written.
+  // Writes the canvas as a PNG, atomically (atomic_write.h); throws InputError when the file
+  // cannot be written.
   void write_png(const std::string& path) const;
 
  private:

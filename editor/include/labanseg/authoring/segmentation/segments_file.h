@@ -38,6 +38,10 @@ struct SegmentsFile {
   std::vector<StoredSegment> segments;
 };
 
+// The element (0 indulging, 1 neutral, 2 condensing) of `factor` whose output is largest in a
+// segment with Effort (Segment::has_effort), as the file's "elements" names it.
+int winning_element(const Segment& segment, EffortFactor factor);
+
 // Builds the file contents for `segments` (30 Hz) of a take with `tracks`.
 SegmentsFile make_segments_file(const std::string& take_path, const BodyTracks& tracks,
                                 const std::string& method, const MethodParams& params,
