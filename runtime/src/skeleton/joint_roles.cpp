@@ -1,5 +1,7 @@
 #include "labanseg/runtime/joint_roles.h"
 
+#include "labanseg/runtime/skeleton_presets.h"
+
 #include <cctype>
 #include <cstdint>
 #include <cstring>
@@ -338,6 +340,10 @@ bool RoleMap::assign(JointRole role, Span<const std::int32_t> joints) {
 }
 
 Status detect_roles(Span<const std::string_view> joint_names, RoleMap& inout) {
+  // A live source's skeleton (skeleton_presets.h) first: its documented joints, where the
+  // naming families would take a clavicle for a shoulder or find no torso at all.
+  SkeletonPreset preset;
+  if (detect_skeleton_preset(joint_names, preset)) apply_skeleton_preset(preset, joint_names, inout);
   for (int r = 0; r < kRoleCount; ++r) {
     if (inout.count[r] > 0) continue;
     const Side own = role_side(r);

@@ -19,6 +19,7 @@
 
 #include "runtime/support/counting_allocator.h"
 #include "labanseg/runtime/feature_bank.h"
+#include "labanseg/runtime/skeleton_presets.h"
 
 using namespace labanseg;
 
@@ -704,5 +705,150 @@ TEST_CASE("MinimaTracker confirms exactly the offline decoder's minima, as early
     const int last = tracker.finish();
     if (last >= 0) streamed.push_back(last);
     CHECK(streamed == expected);
+  }
+}
+
+// [SECTION] Live skeletons: the same character under each source's naming (skeleton_presets.h)
+
+namespace {
+
+// A source's skeleton for the character: each joint either carries one of the character's 15
+// points (kJointNames order) or is a joint the method does not read (placed near the hips).
+// `mean_of` joints: MediaPipe's pelvis and sternum are means, so the reference skeleton gets a
+// joint at that mean.
+struct LiveNaming {
+  const char* source;
+  std::vector<std::string_view> names;
+  std::vector<int> point;  // per joint: index into the character's points, or -1
+};
+
+LiveNaming live_naming(SkeletonPreset preset) {
+  // Which of the character's points each documented joint carries.
+  static const std::pair<std::string_view, int> kOpenXr[] = {
+      {"HIPS", 0}, {"CHEST", 1}, {"HEAD", 2}, {"LEFT_ARM_UPPER", 3}, {"LEFT_ARM_LOWER", 4}, {"LEFT_HAND_WRIST", 5},
+      {"RIGHT_ARM_UPPER", 6}, {"RIGHT_ARM_LOWER", 7}, {"RIGHT_HAND_WRIST", 8}};
+  static const std::pair<std::string_view, int> kKinect[] = {
+      {"PELVIS", 0}, {"SPINE_CHEST", 1}, {"HEAD", 2}, {"SHOULDER_LEFT", 3}, {"ELBOW_LEFT", 4}, {"WRIST_LEFT", 5},
+      {"SHOULDER_RIGHT", 6}, {"ELBOW_RIGHT", 7}, {"WRIST_RIGHT", 8}, {"HIP_LEFT", 9}, {"KNEE_LEFT", 10},
+      {"ANKLE_LEFT", 11}, {"HIP_RIGHT", 12}, {"KNEE_RIGHT", 13}, {"ANKLE_RIGHT", 14}};
+  static const std::pair<std::string_view, int> kMediaPipe[] = {
+      {"nose", 2}, {"left_shoulder", 3}, {"left_elbow", 4}, {"left_wrist", 5}, {"right_shoulder", 6},
+      {"right_elbow", 7}, {"right_wrist", 8}, {"left_hip", 9}, {"left_knee", 10}, {"left_ankle", 11},
+      {"right_hip", 12}, {"right_knee", 13}, {"right_ankle", 14}};
+  static const std::pair<std::string_view, int> kArKit[] = {
+      {"root", -1}, {"hips_joint", 0}, {"left_upLeg_joint", 9}, {"left_leg_joint", 10}, {"left_foot_joint", 11},
+      {"left_toes_joint", -1}, {"right_upLeg_joint", 12}, {"right_leg_joint", 13}, {"right_foot_joint", 14},
+      {"spine_1_joint", -1}, {"spine_4_joint", -1}, {"spine_7_joint", 1}, {"left_shoulder_1_joint", -1},
+      {"left_arm_joint", 3}, {"left_forearm_joint", 4}, {"left_hand_joint", 5}, {"right_shoulder_1_joint", -1},
+      {"right_arm_joint", 6}, {"right_forearm_joint", 7}, {"right_hand_joint", 8}, {"neck_1_joint", -1},
+      {"head_joint", 2}};
+  static const std::pair<std::string_view, int> kUnreal[] = {
+      {"root", -1}, {"pelvis", 0}, {"spine_01", -1}, {"spine_02", -1}, {"spine_03", 1}, {"clavicle_l", -1},
+      {"upperarm_l", 3}, {"lowerarm_l", 4}, {"hand_l", 5}, {"clavicle_r", -1}, {"upperarm_r", 6},
+      {"lowerarm_r", 7}, {"hand_r", 8}, {"neck_01", -1}, {"head", 2}, {"thigh_l", 9}, {"calf_l", 10},
+      {"foot_l", 11}, {"thigh_r", 12}, {"calf_r", 13}, {"foot_r", 14}};
+  static const std::pair<std::string_view, int> kMixamo[] = {
+      {"mixamorig:Hips", 0}, {"mixamorig:Spine", -1}, {"mixamorig:Spine1", -1}, {"mixamorig:Spine2", 1},
+      {"mixamorig:Head", 2}, {"mixamorig:LeftShoulder", -1}, {"mixamorig:LeftArm", 3},
+      {"mixamorig:LeftForeArm", 4}, {"mixamorig:LeftHand", 5}, {"mixamorig:RightShoulder", -1},
+      {"mixamorig:RightArm", 6}, {"mixamorig:RightForeArm", 7}, {"mixamorig:RightHand", 8},
+      {"mixamorig:LeftUpLeg", 9}, {"mixamorig:LeftLeg", 10}, {"mixamorig:LeftFoot", 11},
+      {"mixamorig:RightUpLeg", 12}, {"mixamorig:RightLeg", 13}, {"mixamorig:RightFoot", 14}};
+  LiveNaming n{skeleton_preset_name(preset), {}, {}};
+  const auto fill = [&n](Span<const std::pair<std::string_view, int>> carried, Span<const std::string_view> all) {
+    if (all.empty()) {
+      for (const auto& [name, p] : carried) {
+        n.names.push_back(name);
+        n.point.push_back(p);
+      }
+      return;
+    }
+    for (std::string_view name : all) {  // the API's whole array, in its order
+      int p = -1;
+      for (const auto& c : carried) p = c.first == name ? c.second : p;
+      n.names.push_back(name);
+      n.point.push_back(p);
+    }
+  };
+  const Span<const std::string_view> all = skeleton_preset_joint_names(preset);
+  switch (preset) {
+    case SkeletonPreset::kOpenXrFbBody: fill(kOpenXr, all); break;
+    case SkeletonPreset::kAzureKinect: fill(kKinect, all); break;
+    case SkeletonPreset::kArKitBody: fill(kArKit, all); break;
+    case SkeletonPreset::kMediaPipePose: fill(kMediaPipe, all); break;
+    case SkeletonPreset::kUnrealMannequin: fill(kUnreal, all); break;
+    case SkeletonPreset::kMixamo: fill(kMixamo, all); break;
+    default: break;
+  }
+  return n;
+}
+
+// The reference: the character's own names for the points the source carries, and for
+// MediaPipe a "Hips" at the mean of its hips and a "Spine2" at the mean of its shoulders (what
+// its preset feeds the pelvis and sternum).
+LiveNaming reference_naming(const LiveNaming& live) {
+  LiveNaming ref{"reference", {}, {}};
+  for (int p : live.point) {
+    if (p >= 0) {
+      ref.names.push_back(kJointNames[p]);
+      ref.point.push_back(p);
+    }
+  }
+  if (live.names.front() == "nose") {
+    ref.names.push_back("Hips");
+    ref.point.push_back(100);  // mean of points 9 and 12
+    ref.names.push_back("Spine2");
+    ref.point.push_back(101);  // mean of points 3 and 6
+  }
+  return ref;
+}
+
+std::vector<SegmentEvent> run_naming(const LiveNaming& naming, const Character& c) {
+  StreamSkeleton s;
+  s.joint_names = Span<const std::string_view>(naming.names.data(), naming.names.size());
+  s.native_fps = 30.0;
+  StreamSegmenter seg;
+  std::string message;
+  REQUIRE_MESSAGE(StreamSegmenter::create(test_model(), s, {}, seg, &message) == Status::kOk, message);
+  StreamContext ctx;
+  REQUIRE(seg.make_context(ctx) == Status::kOk);
+  std::vector<SegmentEvent> all;
+  SegmentEvent buffer[8];
+  float base[kJoints * 3];
+  std::vector<float> xyz(naming.names.size() * 3);
+  const auto mean = [&](int a, int b, int k) { return 0.5f * (base[3 * a + k] + base[3 * b + k]); };
+  for (int f = 0; f < static_cast<int>(c.duration_s * 30.0); ++f) {
+    const double t = f / 30.0;
+    pose_at(c, t, base);
+    for (std::size_t j = 0; j < naming.names.size(); ++j) {
+      const int p = naming.point[j];
+      for (int k = 0; k < 3; ++k) {
+        xyz[3 * j + k] = p == 100 ? mean(9, 12, k) : p == 101 ? mean(3, 6, k) : p >= 0 ? base[3 * p + k]
+                                                            : base[k] + 0.01f * static_cast<float>(j % 7);
+      }
+    }
+    REQUIRE(seg.push(ctx, Span<const float>(xyz.data(), xyz.size()), t) == Status::kOk);
+    for (int n; (n = seg.poll(ctx, Span<SegmentEvent>(buffer))) > 0;) all.insert(all.end(), buffer, buffer + n);
+  }
+  REQUIRE(seg.finish(ctx) == Status::kOk);
+  for (int n; (n = seg.poll(ctx, Span<SegmentEvent>(buffer))) > 0;) all.insert(all.end(), buffer, buffer + n);
+  return all;
+}
+
+}  // namespace
+
+TEST_CASE("live skeletons: positions only, under each source's naming, give the reference's events") {
+  const Character c = make_character(21, 30.0);
+  for (int i = 0; i < kSkeletonPresetCount; ++i) {
+    const LiveNaming live = live_naming(SkeletonPreset(i));
+    CAPTURE(live.source);
+    const std::vector<SegmentEvent> got = run_naming(live, c);
+    const std::vector<SegmentEvent> want = run_naming(reference_naming(live), c);
+    REQUIRE(want.size() >= 3);
+    REQUIRE(got.size() == want.size());
+    for (std::size_t e = 0; e < got.size(); ++e) {
+      CAPTURE(e);
+      CHECK(same_event(got[e], want[e]));
+    }
   }
 }

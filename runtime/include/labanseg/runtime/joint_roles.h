@@ -69,6 +69,9 @@ struct RoleMap {
 // rule and order of preference is at the top of joint_roles.cpp. Examples: CMU ASF lhumerus,
 // BVH LeftArm, Bandai UpperArm_L, Unreal upperarm_l, rigify upper_arm.L, HumanIK
 // Character1_LeftArm, Biped "Bip01 L UpperArm" all feed left_shoulder.
+// Before the families, a skeleton of a live source (OpenXR FB body, Azure Kinect, ARKit,
+// MediaPipe Pose, the Unreal mannequin, Mixamo: skeleton_presets.h) is recognised by its joint
+// names and mapped by its preset.
 // Roles already present in `inout` are kept (an explicit map wins). Missing roles stay
 // unmapped. Returns kOk when every required role is mapped afterwards, else kMissingRole
 // (the roles found are written either way). Allocates nothing.
