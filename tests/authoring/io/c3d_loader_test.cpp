@@ -9,52 +9,19 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/take_roles.h"
+#include "c3d_writer.h"
 #include "test_data.h"
 
 using namespace labanseg;
+using namespace labanseg::test;
 
 namespace {
-
-// ---------------------------------------------------------------------------------------
-// Byte helpers (the test writes Intel files and converts them to DEC / MIPS itself).
-
-void put_u16(std::string& b, std::size_t at, std::uint16_t v) {
-  b[at] = static_cast<char>(v & 0xFF);
-  b[at + 1] = static_cast<char>(v >> 8);
-}
-std::uint16_t get_u16(const std::string& b, std::size_t at) {
-  return static_cast<std::uint16_t>(static_cast<std::uint8_t>(b[at]) |
-                                    (static_cast<std::uint8_t>(b[at + 1]) << 8));
-}
-void put_f32(std::string& b, std::size_t at, float v) {
-  std::uint32_t u;
-  std::memcpy(&u, &v, 4);
-  for (int k = 0; k < 4; ++k)
-    b[at + static_cast<std::size_t>(k)] = static_cast<char>((u >> (8 * k)) & 0xFF);
-}
-float get_f32(const std::string& b, std::size_t at) {
-  std::uint32_t u = 0;
-  for (int k = 0; k < 4; ++k)
-    u |= std::uint32_t(static_cast<std::uint8_t>(b[at + static_cast<std::size_t>(k)])) << (8 * k);
-  float v;
-  std::memcpy(&v, &u, 4);
-  return v;
-}
-void append_u16(std::string& b, std::uint16_t v) {
-  b.push_back(static_cast<char>(v & 0xFF));
-  b.push_back(static_cast<char>(v >> 8));
-}
-void append_f32(std::string& b, float v) {
-  b.append(4, '\0');
-  put_f32(b, b.size() - 4, v);
-}
 
 // Where one parameter of an Intel-order file lives.
 struct ParamAt {
@@ -166,136 +133,6 @@ std::string convert(std::string b, Target target) {
   }
   b[(static_cast<std::uint8_t>(b[0]) - 1u) * 512 + 3] =
       static_cast<char>(target == Target::kDec ? 85 : 86);
-  return b;
-}
-
-// ---------------------------------------------------------------------------------------
-// A minimal Intel C3D writer for synthetic takes with known answers.
-
-struct Synthetic {
-  std::vector<std::string> labels;
-  int frames = 0;
-  float rate = 100.0f;
-  float scale = 0.5f;  // < 0: float storage
-  std::string units = "mm";
-  int analog_per_frame = 0;
-  std::vector<std::pair<std::string, std::string>> extra_point_strings;  // e.g. {"Y_SCREEN", "+Y"}
-  // Frame-major positions in file units, and which samples are missing.
-  std::vector<Eigen::Vector3d> xyz;
-  std::vector<bool> missing;
-  Eigen::Vector3d& at(int f, int j) {
-    return xyz[static_cast<std::size_t>(f) * labels.size() + static_cast<std::size_t>(j)];
-  }
-  void resize() {
-    xyz.assign(static_cast<std::size_t>(frames) * labels.size(), Eigen::Vector3d::Zero());
-    missing.assign(xyz.size(), false);
-  }
-  void set_missing(int j, int first, int last) {
-    for (int f = first; f <= last; ++f)
-      missing[static_cast<std::size_t>(f) * labels.size() + static_cast<std::size_t>(j)] = true;
-  }
-};
-
-void append_record(std::string& section, int group, const std::string& name, int element,
-                   const std::vector<int>& dims, const std::string& data) {
-  section.push_back(static_cast<char>(name.size()));
-  section.push_back(static_cast<char>(group));
-  section += name;
-  append_u16(section, static_cast<std::uint16_t>(2 + 2 + dims.size() + data.size() + 1));
-  section.push_back(static_cast<char>(element));
-  section.push_back(static_cast<char>(dims.size()));
-  for (int d : dims) section.push_back(static_cast<char>(d));
-  section += data;
-  section.push_back('\0');  // no description
-}
-
-void append_strings(std::string& section, const std::string& name,
-                    const std::vector<std::string>& values, std::size_t width) {
-  std::string data;
-  for (const std::string& v : values) data += v + std::string(width - v.size(), ' ');
-  append_record(section, 1, name, -1, {static_cast<int>(width), static_cast<int>(values.size())},
-                data);
-}
-
-std::string write_c3d(const Synthetic& s) {
-  const bool floats = s.scale < 0;
-  const std::size_t points = s.labels.size();
-  std::string section;
-  // Group POINT (id 1).
-  section.push_back(5);
-  section.push_back(-1);
-  section += "POINT";
-  append_u16(section, 3);
-  section.push_back('\0');
-  std::string v;
-  append_u16(v, static_cast<std::uint16_t>(points));
-  append_record(section, 1, "USED", 2, {}, v);
-  v.clear();
-  append_f32(v, s.scale);
-  append_record(section, 1, "SCALE", 4, {}, v);
-  v.clear();
-  append_f32(v, s.rate);
-  append_record(section, 1, "RATE", 4, {}, v);
-  append_record(section, 1, "UNITS", -1, {static_cast<int>(s.units.size())}, s.units);
-  for (const auto& [name, value] : s.extra_point_strings) {
-    append_record(section, 1, name, -1, {static_cast<int>(value.size())}, value);
-  }
-  std::size_t width = 4;
-  for (const std::string& l : s.labels) width = std::max(width, l.size());
-  for (std::size_t first = 0, k = 1; first < points; first += 255, ++k) {
-    const std::vector<std::string> chunk(
-        s.labels.begin() + static_cast<std::ptrdiff_t>(first),
-        s.labels.begin() + static_cast<std::ptrdiff_t>(std::min(points, first + 255)));
-    append_strings(section, k == 1 ? "LABELS" : "LABELS" + std::to_string(k), chunk, width);
-  }
-  const std::size_t data_start_at = section.size();
-  append_record(section, 1, "DATA_START", 2, {}, std::string(2, '\0'));
-  section.push_back('\0');  // end of the section
-  section.push_back('\0');
-  const std::size_t blocks = (section.size() + 4 + 511) / 512;
-  const std::uint16_t data_block = static_cast<std::uint16_t>(2 + blocks);
-  put_u16(section, data_start_at + 2 + 10 + 2 + 2, data_block);
-
-  std::string b(512, '\0');
-  b[0] = 2;
-  b[1] = 0x50;
-  put_u16(b, 2, static_cast<std::uint16_t>(points));
-  put_u16(b, 4, static_cast<std::uint16_t>(s.analog_per_frame));
-  put_u16(b, 6, 1);
-  put_u16(b, 8, static_cast<std::uint16_t>(s.frames));
-  put_f32(b, 12, s.scale);
-  put_u16(b, 16, data_block);
-  put_f32(b, 20, s.rate);
-  std::string params(4, '\0');
-  params[1] = 0x50;
-  params[2] = static_cast<char>(blocks);
-  params[3] = 84;
-  params += section;
-  params.resize(blocks * 512, '\0');
-  b += params;
-  for (int f = 0; f < s.frames; ++f) {
-    for (std::size_t j = 0; j < points; ++j) {
-      const std::size_t i = static_cast<std::size_t>(f) * points + j;
-      const Eigen::Vector3d& p = s.xyz[i];
-      if (floats) {
-        for (int c = 0; c < 3; ++c) append_f32(b, static_cast<float>(p[c]));
-        append_f32(b, s.missing[i] ? -1.0f : 1.0f);
-      } else {
-        for (int c = 0; c < 3; ++c) {
-          append_u16(b, static_cast<std::uint16_t>(
-                            static_cast<std::int16_t>(std::lround(p[c] / s.scale))));
-        }
-        append_u16(b, s.missing[i] ? 0xFFFF : 0x0102);
-      }
-    }
-    for (int a = 0; a < s.analog_per_frame; ++a) {  // junk that must be skipped
-      if (floats)
-        append_f32(b, 9999.0f);
-      else
-        append_u16(b, 0x7ABC);
-    }
-  }
-  b.resize((b.size() + 511) / 512 * 512, '\0');
   return b;
 }
 
@@ -740,11 +577,9 @@ TEST_CASE("C3D: committed synthetic fixtures match the writer and read in all th
   for (const auto& entry : expected) {
     const std::string& name = entry.first;  // not a structured binding: CAPTURE uses a lambda
     const std::string& bytes = entry.second;
-    const std::string path = test::source_path("tests/fixtures/c3d/" + name);
-    if (write) std::ofstream(path, std::ios::binary) << bytes;
     CAPTURE(name);
-    CHECK(read_file_bytes(path) == bytes);  // LABANSEG_WRITE_FIXTURES=1 regenerates them
-    const Take take = load_c3d(path);
+    check_committed_fixture("tests/fixtures/c3d/" + name, bytes, write);
+    const Take take = load_c3d(test::source_path("tests/fixtures/c3d/" + name));
     REQUIRE(take.skeleton.joint_count() == 5);
     CHECK(take.frame_count == 40);
     CHECK(take.fps == 60.0);
