@@ -1,5 +1,6 @@
-// Comparing two takes in tests: the largest world-position difference of same-named joints, and
-// counting a string's occurrences in written text (BVH writer and synthetic take round trips).
+// Comparing two takes in tests: the largest world-position difference of same-named joints,
+// counting a string's occurrences in written text (BVH writer and synthetic take round trips),
+// and finding a loader's note.
 #pragma once
 
 #include <doctest/doctest.h>
@@ -36,6 +37,15 @@ inline std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
+}
+
+// True when some note of `take` contains `text`; when none does, the notes are logged.
+inline bool has_note(const Take& take, const std::string& text) {
+  for (const std::string& n : take.notes) {
+    if (n.find(text) != std::string::npos) return true;
+  }
+  for (const std::string& n : take.notes) MESSAGE("note: " << n);
+  return false;
 }
 
 }  // namespace labanseg::test

@@ -16,6 +16,7 @@
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/take_roles.h"
 #include "c3d_writer.h"
+#include "take_compare.h"
 #include "test_data.h"
 
 using namespace labanseg;
@@ -284,37 +285,16 @@ TEST_CASE("C3D: malformed files give one-line errors with a byte offset") {
     b[512 + 3] = 99;
     expect_byte_error(b, "unknown processor type 99 (expected 84 Intel, 85 DEC or 86 MIPS)", 515);
   }
-  // Truncated data: 202 frames x 44 markers x 16 bytes from byte 4608.
-  expect_byte_error(good.substr(0, 100000), "should hold 142208 bytes", 4608);
-  expect_byte_error(good.substr(0, 100000), "but 95392 bytes are present", 4608);
+  // Not one whole frame: 44 markers x 16 bytes from byte 4608, 700 bytes present.
+  expect_byte_error(good.substr(0, 4608 + 700), "should hold 142208 bytes", 4608);
+  expect_byte_error(good.substr(0, 4608 + 700), "(202 frames x 44 markers, float)", 4608);
+  expect_byte_error(good.substr(0, 4608 + 700), "but 700 bytes are present", 4608);
   {
-    std::string b = good;
+    std::string b = good;  // header and POINT:USED agree on a count this reader refuses
     put_u16(b, params.at("POINT:USED").data, 20000);
+    put_u16(b, 2, 20000);
     expect_byte_error(b, "claims 20000 markers, more than the 10000",
                       params.at("POINT:USED").record);
-  }
-  {
-    std::string b = good;
-    put_u16(b, params.at("POINT:USED").data, 60);  // 60 markers: data and labels fall short
-    expect_byte_error(b, "but 142208 bytes are present", 4608);
-  }
-  {
-    std::string b = good;  // a 32-bit end field of 2^31 frames
-    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data + 2, 0x7FFF);
-    expect_byte_error(b, "more than the 10000000 this reader accepts",
-                      params.at("TRIAL:ACTUAL_START_FIELD").record);
-  }
-  {
-    std::string b = good;  // 1000 frames more than stored
-    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data, 3126 + 1000);
-    expect_byte_error(b, "1202 frames x 44 markers", 4608);
-  }
-  {
-    std::string b = good;  // the header alone (no TRIAL fields): last frame before the first
-    const ParamAt& end_field = params.at("TRIAL:ACTUAL_END_FIELD");
-    b[end_field.record + 2] = 'X';  // rename the parameter so the header words count
-    put_u16(b, 8, 100);
-    expect_byte_error(b, "the last frame (100) comes before the first (2925)", 6);
   }
   {
     std::string b = good;  // POINT:LABELS claims 255 x 255 characters
@@ -337,26 +317,102 @@ TEST_CASE("C3D: malformed files give one-line errors with a byte offset") {
   }
   {
     std::string b = good;
-    b[params.at("POINT:LABELS").record + 7] = 'Z';  // "LABELS" -> "LABELZ"
-    expect_byte_error(b, "no POINT:LABELS parameter", 512);
-  }
-  {
-    std::string b = good;  // 40 labels for 44 markers
-    b[params.at("POINT:LABELS").data - 1] = 40;
-    expect_byte_error(b, "POINT:LABELS names 40 markers but the file has 44",
-                      params.at("POINT:LABELS").record);
-  }
-  {
-    std::string b = good;
     const ParamAt& units = params.at("POINT:UNITS");
     b[units.data] = 'f';
     b[units.data + 1] = 't';
     expect_byte_error(b, "POINT:UNITS is 'ft' (expected mm, cm, m or in)", units.data);
   }
   {
+    std::string b = good;  // neither POINT:RATE nor the header holds a usable rate
+    put_f32(b, params.at("POINT:RATE").data, -5.0f);
+    put_f32(b, 20, -5.0f);
+    expect_byte_error(b, "the frame rate is -5", params.at("POINT:RATE").record);
+  }
+}
+
+TEST_CASE("C3D: HDM05 bytes whose header and parameters disagree read what the data holds") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string good = read_file_bytes(hdm05_c3d_path());
+  const Take reference = parse_c3d(good, "hdm05.c3d");
+  const std::map<std::string, ParamAt> params = parameter_map(good);
+  const auto same_samples = [&](const Take& take, int frames) {
+    REQUIRE(take.frame_count == frames);
+    REQUIRE(take.skeleton.joint_count() == 44);
+    bool same = true;
+    for (std::size_t i = 0; i < take.local.size(); ++i) {
+      same &= take.local[i].translation == reference.local[i].translation;
+    }
+    CHECK(same);
+  };
+  const auto read = [](const std::string& b) {
+    const Take take = parse_c3d(b, "changed.c3d");
+    for (const std::string& n : take.notes) MESSAGE(n);
+    return take;
+  };
+  SUBCASE("a truncated file reads its whole frames") {
+    // 95392 bytes of data from byte 4608: 135 frames of 704 bytes.
+    const Take take = read(good.substr(0, 100000));
+    same_samples(take, 135);
+    CHECK(has_note(take, "the data section holds 135 whole frames, not the 202 claimed by "
+                         "POINT:FRAMES and TRIAL:ACTUAL_START_FIELD/END_FIELD (frames 2925-3126) "
+                         "and header words 4-5 (frames 2925-3126): reading 135"));
+    CHECK(has_note(take, "C3D: 44 markers, float storage, Intel processor, frames 2925-3059"));
+  }
+  SUBCASE("POINT:USED 60 where the header and the data say 44") {
+    std::string b = good;
+    put_u16(b, params.at("POINT:USED").data, 60);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(has_note(take, "markers: POINT:USED says 60, header word 2 says 44; using 44 from header "
+                         "word 2, which the data section fits"));
+  }
+  SUBCASE("TRIAL fields that count 1000 frames more than POINT:FRAMES and the data") {
+    std::string b = good;
+    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data, 3126 + 1000);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(has_note(take, "frames: POINT:FRAMES and header words 4-5 (frames 2925-3126) say 202, "
+                         "TRIAL:ACTUAL_START_FIELD/END_FIELD (frames 2925-4126) says 1202; using "
+                         "202 from POINT:FRAMES and header words 4-5 (frames 2925-3126), which "
+                         "the data section fits"));
+  }
+  SUBCASE("a 32-bit TRIAL end of 2^31 frames") {
+    std::string b = good;
+    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data + 2, 0x7FFF);
+    same_samples(read(b), 202);
+  }
+  SUBCASE("a header whose last frame comes before its first") {
+    std::string b = good;
+    put_u16(b, 8, 100);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(has_note(take, "header words 4-5 (frames 2925-100) says -2824"));
+  }
+  SUBCASE("a POINT:RATE of -5 where the header says 120") {
     std::string b = good;
     put_f32(b, params.at("POINT:RATE").data, -5.0f);
-    expect_byte_error(b, "the frame rate is -5", params.at("POINT:RATE").record);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(take.fps == 120.0);
+    CHECK(has_note(take, "frame rate: POINT:RATE says -5, header words 11-12 says 120; using 120 "
+                         "from header words 11-12"));
+  }
+  SUBCASE("no POINT:LABELS") {
+    std::string b = good;
+    b[params.at("POINT:LABELS").record + 7] = 'Z';  // "LABELS" -> "LABELZ"
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(take.skeleton.joints[3].name == "*3");
+    CHECK(has_note(take, "no POINT:LABELS: the markers are named *0-*43"));
+  }
+  SUBCASE("40 labels for 44 markers") {
+    std::string b = good;
+    b[params.at("POINT:LABELS").data - 1] = 40;
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(take.skeleton.joints[39].name == "Daniel:RSHN");
+    CHECK(take.skeleton.joints[40].name == "*40");
+    CHECK(has_note(take, "POINT:LABELS names 40 of the 44 markers: the others are named *40-*43"));
   }
 }
 

@@ -6,9 +6,47 @@
 // (big-endian IEEE). It is read before anything else so that the header's own floats (scale,
 // frame rate) are decoded correctly.
 //
-// Parameters win over the header where both exist: POINT:USED, POINT:SCALE, POINT:RATE,
-// POINT:DATA_START, and TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD (32-bit frame numbers of
-// takes longer than 65535 frames) over header words 4-5.
+// What the data section holds. The header copies several parameters, vendors fill the copies
+// and the parameters inconsistently, and reference readers settle it differently: ezc3d
+// (pyomeca/ezc3d, src/ezc3d.cpp updateHeader) takes POINT:USED, POINT:RATE and a non-zero
+// POINT:FRAMES over the header; py-c3d (EmbodiedCognition/py-c3d, c3d/c3d.py) takes the
+// parameters, and as the last frame the first of TRIAL:ACTUAL_END_FIELD, POINT:LONG_FRAMES
+// and POINT:FRAMES that is not below header word 5; BTK (Biomechanical-ToolKit/BTKCore, btkC3DFileIO.cpp)
+// keeps the header's marker count and scale; all three take the data start from header word 9
+// while the C3D user guide (c3d.org, "POINT:DATA_START") says the parameter must be used.
+// This reader lets the bytes present decide:
+//   1. Each quantity of the data layout gets the distinct values the file states, in this
+//      order of preference:
+//        frames   POINT:FRAMES unless it is 65535; TRIAL:ACTUAL_END_FIELD - ACTUAL_START_FIELD
+//                 + 1 (each two unsigned 16-bit words, low word first); POINT:LONG_FRAMES;
+//                 POINT:FRAMES = 65535; header words 4-5 (last - first + 1). This is the user
+//                 guide's "Reading the frame count": POINT:FRAMES is the count unless it is
+//                 65535, the 16-bit limit, when the TRIAL fields or LONG_FRAMES hold it; the
+//                 header's words are the raw frame range and overflow past 65535 frames.
+//                 POINT:FRAMES and LONG_FRAMES are read by their own type: a 16-bit word as
+//                 unsigned (the guide: a negative signed value means unsigned), a float
+//                 truncated (as ezc3d and py-c3d do), a byte.
+//        markers  POINT:USED, header word 2.
+//        scale    POINT:SCALE, header words 7-8 (negative: float storage, "POINT:SCALE").
+//        start    POINT:DATA_START, header word 9.
+//        analog   ANALOG:USED x (ANALOG:RATE / frame rate) samples per frame, as ezc3d and
+//                 py-c3d compute them; header word 3.
+//   2. Of every combination of these values the reader takes one under which the data
+//      section ends in the file's last 512-byte block (the claimed frames are all there and
+//      at most padding follows); else one under which at least one whole frame is present;
+//      ties go to the preferred values. A file that agrees with itself therefore reads as
+//      every reference reader reads it, and a disagreement is settled by the data -- unless
+//      both readings end in the last block (a take so short that they differ by less than
+//      512 bytes), when the preferred one is taken.
+//   3. The frames read are the claimed count, or the whole frames present when fewer (as
+//      ezc3d and py-c3d stop at the end of the file); with no usable count, every whole frame.
+//   4. Frame rate: POINT:RATE, else header words 11-12, whichever is usable first.
+//   5. Labels: POINT:LABELS continued in LABELS2, LABELS3, ... (the guide, "Additional POINT
+//      parameters"); markers without one are named *N. POINT:DESCRIPTIONS (and
+//      DESCRIPTIONS2, ...) are only checked against the marker count.
+// Every disagreement, and a data section shorter than claimed, is a note in Take::notes. Only
+// a file with no whole frame under any combination (or a parameter section that cannot be
+// walked) is refused.
 //
 // Up axis, in this order:
 //   1. POINT:Y_SCREEN ("+Z", "-Y", ...) when present: the axis the capture software shows
@@ -22,6 +60,7 @@
 #include "labanseg/authoring/io/c3d_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -308,6 +347,324 @@ std::size_t where(const Parameter* p, std::size_t header_at) {
   return p != nullptr ? p->record_at : header_at;
 }
 
+// ---------------------------------------------------------------------------------------
+// Header and parameters: what the data section holds (the rules at the top of this file).
+
+std::string format_value(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.7g", value);
+  return text;
+}
+
+// The distinct values a file states for one quantity (the frame count, the marker count, ...),
+// in this reader's order of preference, each with the places that state it.
+class Claims {
+ public:
+  explicit Claims(std::string quantity) : quantity_(std::move(quantity)) {}
+
+  // Adds `value` as stated by `source` (byte `at` is named in errors about it); nothing when
+  // absent or not finite. A value already stated only gains the source.
+  void add(std::optional<double> value, const std::string& source, std::size_t at) {
+    if (!value || !std::isfinite(*value)) return;
+    for (Claim& claim : claims_) {
+      if (claim.value == *value) {
+        claim.sources.push_back(source);
+        return;
+      }
+    }
+    claims_.push_back({*value, {source}, at});
+  }
+
+  std::size_t size() const { return claims_.size(); }
+  double value(std::size_t k) const { return claims_[k].value; }
+  std::size_t at(std::size_t k) const { return claims_[k].at; }
+  // "POINT:USED" or "POINT:FRAMES and header words 4-5 (frames 1-29)".
+  std::string sources(std::size_t k) const {
+    std::string out;
+    for (const std::string& s : claims_[k].sources) out += (out.empty() ? "" : " and ") + s;
+    return out;
+  }
+
+  // The note for a quantity stated differently, e.g. "markers: POINT:USED says 6, header
+  // word 2 says 5; using 5 from header word 2, which the data section fits".
+  std::string disagreement(std::size_t chosen, bool data_fits) const {
+    std::string out = quantity_ + ": ";
+    for (std::size_t k = 0; k < claims_.size(); ++k) {
+      out += (k ? ", " : "") + sources(k) + (claims_[k].sources.size() > 1 ? " say " : " says ") +
+             format_value(claims_[k].value);
+    }
+    out += "; using " + format_value(value(chosen)) + " from " + sources(chosen);
+    if (data_fits) out += ", which the data section fits";
+    return out;
+  }
+
+ private:
+  struct Claim {
+    double value;
+    std::vector<std::string> sources;
+    std::size_t at;
+  };
+  std::string quantity_;
+  std::vector<Claim> claims_;
+};
+
+// A frame count parameter (POINT:FRAMES, POINT:LONG_FRAMES) read by its own type: a 16-bit
+// word as unsigned, a float truncated, a byte; nullopt when absent or of char type.
+std::optional<double> frame_count_parameter(const C3dFile& file, const Parameter* p) {
+  const std::optional<double> value = file.number(p, 0, true);
+  if (!value) return std::nullopt;
+  return std::trunc(*value);
+}
+
+// A 32-bit frame number stored as two unsigned 16-bit words, low word first (the TRIAL
+// fields); nullopt unless the parameter holds two 16-bit words.
+std::optional<double> two_word_frame(const C3dFile& file, const Parameter* p) {
+  if (p == nullptr || p->type != 2 || p->element_count < 2) return std::nullopt;
+  return *file.number(p, 0, true) + 65536.0 * *file.number(p, 1, true);
+}
+
+// The frame counts the file states, in the order of the C3D user guide's "Reading the frame
+// count" (see the top of this file).
+Claims frame_claims(const C3dFile& file) {
+  Claims claims("frames");
+  const Parameter* frames_p = file.find("POINT", "FRAMES");
+  const std::optional<double> frames = frame_count_parameter(file, frames_p);
+  const bool at_16_bit_limit = frames && *frames == 65535.0;
+  if (!at_16_bit_limit) claims.add(frames, "POINT:FRAMES", where(frames_p, 0));
+  const Parameter* start_p = file.find("TRIAL", "ACTUAL_START_FIELD");
+  const Parameter* end_p = file.find("TRIAL", "ACTUAL_END_FIELD");
+  const std::optional<double> start = two_word_frame(file, start_p);
+  const std::optional<double> end = two_word_frame(file, end_p);
+  if (start && end) {
+    claims.add(*end - *start + 1.0,
+               "TRIAL:ACTUAL_START_FIELD/END_FIELD (frames " + format_value(*start) + "-" +
+                   format_value(*end) + ")",
+               start_p->record_at);
+  }
+  const Parameter* long_p = file.find("POINT", "LONG_FRAMES");
+  claims.add(frame_count_parameter(file, long_p), "POINT:LONG_FRAMES", where(long_p, 0));
+  if (at_16_bit_limit) claims.add(frames, "POINT:FRAMES", where(frames_p, 0));
+  const double first = file.header_word(4), last = file.header_word(5);
+  claims.add(last - first + 1.0,
+             "header words 4-5 (frames " + format_value(first) + "-" + format_value(last) + ")",
+             6);
+  return claims;
+}
+
+// The number of the first frame, for the take's notes: TRIAL:ACTUAL_START_FIELD, else header
+// word 4.
+std::int64_t first_frame_number(const C3dFile& file) {
+  const std::optional<double> start = two_word_frame(file, file.find("TRIAL", "ACTUAL_START_FIELD"));
+  return static_cast<std::int64_t>(start.value_or(file.header_word(4)));
+}
+
+// A quantity stated by one parameter and its copy in the header.
+Claims parameter_and_header(const C3dFile& file, const std::string& quantity,
+                            const char* group, const char* name, std::optional<double> header,
+                            const std::string& header_words, std::size_t header_at,
+                            bool unsigned_int = true) {
+  Claims claims(quantity);
+  const Parameter* p = file.find(group, name);
+  claims.add(file.number(p, 0, unsigned_int), std::string(group) + ":" + name, where(p, header_at));
+  claims.add(header, header_words, header_at);
+  return claims;
+}
+
+// Analog samples per frame, all channels together: ANALOG:USED channels times ANALOG:RATE /
+// `fps` samples each (header word 10 when ANALOG:RATE is absent), then header word 3.
+Claims analog_claims(const C3dFile& file, double fps) {
+  Claims claims("analog samples per frame");
+  const Parameter* used_p = file.find("ANALOG", "USED");
+  if (const std::optional<double> channels = file.number(used_p, 0, true)) {
+    const std::optional<double> rate = file.number(file.find("ANALOG", "RATE"));
+    const double per_channel = rate ? std::round(*rate / fps) : double(file.header_word(10));
+    if (per_channel >= 0.0 && per_channel <= 65535.0) {
+      claims.add(*channels * per_channel, "ANALOG:USED x ANALOG:RATE / frame rate",
+                 used_p->record_at);
+    }
+  }
+  claims.add(file.header_word(3), "header word 3", 4);
+  return claims;
+}
+
+// Frames per second: the first usable of POINT:RATE and header words 11-12; a note when they
+// differ. Throws when neither is usable.
+double decide_rate(const C3dFile& file, std::vector<std::string>& notes) {
+  const Parameter* rate_p = file.find("POINT", "RATE");
+  const Claims rates =
+      parameter_and_header(file, "frame rate", "POINT", "RATE", file.header_float(11),
+                           "header words 11-12", 20);
+  for (std::size_t k = 0; k < rates.size(); ++k) {
+    const double fps = rates.value(k);
+    if (!(fps > 0.0 && fps <= 10000.0)) continue;
+    if (rates.size() > 1) notes.push_back(rates.disagreement(k, false));
+    return fps;
+  }
+  const double fps = file.number(rate_p).value_or(file.header_float(11));
+  file.fail(where(rate_p, 20), "the frame rate is " + std::to_string(fps) +
+                                   " (expected more than 0 and at most 10000 fps)");
+}
+
+// Counts and offsets arrive as doubles from the file; as whole numbers clamped to [0, 2^50]
+// they convert without overflow.
+std::uint64_t whole(double value) {
+  return value > 0.0 ? static_cast<std::uint64_t>(std::min(std::floor(value), 0x1p50)) : 0;
+}
+
+// One reading of the data section: where it starts, what one frame holds, how many frames.
+struct DataLayout {
+  std::uint64_t data_block = 0;     // 512-byte block of the first frame, 1-based as in the file
+  std::uint64_t points = 0;         // markers per frame
+  double scale = 0.0;               // < 0: float storage; |scale|: file units per int16 step
+  std::uint64_t analog_values = 0;  // analog samples per frame, all channels together
+  std::uint64_t frames = 0;         // frames claimed; 0 when no usable count is stated
+
+  bool float_storage() const { return scale < 0.0; }
+  std::uint64_t data_at() const { return data_block >= 1 ? (data_block - 1) * kBlockBytes : 0; }
+  std::uint64_t frame_bytes() const {
+    return (4 * points + analog_values) * (float_storage() ? 4 : 2);
+  }
+  // Whole frames the file holds from data_at(); 0 when the layout cannot be read at all.
+  std::uint64_t frames_present(std::uint64_t file_size) const {
+    const bool usable = data_block >= 2 && points >= 1 && scale != 0.0 && frame_bytes() > 0;
+    if (!usable || data_at() > file_size) return 0;
+    return (file_size - data_at()) / frame_bytes();
+  }
+  // 2: the claimed frames are all present and at most one block of padding follows them;
+  // 1: at least one whole frame is present; 0: none.
+  int agreement(std::uint64_t file_size) const {
+    const std::uint64_t present = frames_present(file_size);
+    if (present == 0) return 0;
+    if (frames == 0 || present < frames) return 1;
+    return file_size - (data_at() + frames * frame_bytes()) < kBlockBytes ? 2 : 1;
+  }
+};
+
+// The layout quantities, in the order they are listed in LayoutClaims.
+enum LayoutQuantity { kFrames, kPoints, kScale, kDataStart, kAnalog, kLayoutQuantities };
+using LayoutClaims = std::array<const Claims*, kLayoutQuantities>;
+using LayoutPick = std::array<std::size_t, kLayoutQuantities>;  // index into each Claims
+
+DataLayout layout_of(const LayoutClaims& claims, const LayoutPick& pick) {
+  DataLayout layout;
+  layout.frames = whole(claims[kFrames]->value(pick[kFrames]));
+  layout.points = whole(claims[kPoints]->value(pick[kPoints]));
+  layout.scale = claims[kScale]->value(pick[kScale]);
+  layout.data_block = whole(claims[kDataStart]->value(pick[kDataStart]));
+  layout.analog_values = whole(claims[kAnalog]->value(pick[kAnalog]));
+  return layout;
+}
+
+// The pick with the best agreement with `file_size`, ties to the lowest sum of indices (the
+// most preferred values), then to the first enumerated. Every Claims holds at least one value.
+LayoutPick choose_layout(const LayoutClaims& claims, std::uint64_t file_size) {
+  LayoutPick pick{}, best{};
+  int best_agreement = -1;
+  std::size_t best_rank = 0;
+  while (true) {
+    const int agreement = layout_of(claims, pick).agreement(file_size);
+    std::size_t rank = 0;
+    for (std::size_t k : pick) rank += k;
+    if (agreement > best_agreement || (agreement == best_agreement && rank < best_rank)) {
+      best = pick, best_agreement = agreement, best_rank = rank;
+    }
+    // Next pick: count up in a mixed radix whose digits are the claim counts.
+    std::size_t q = 0;
+    while (q < pick.size() && ++pick[q] == claims[q]->size()) pick[q++] = 0;
+    if (q == pick.size()) return best;
+  }
+}
+
+// Throws for a chosen layout this reader cannot read: no markers or more than it accepts, a
+// zero scale, a data start inside the header, not one whole frame, or too many samples.
+void refuse_unreadable(const C3dFile& file, const DataLayout& layout, const LayoutClaims& claims,
+                       const LayoutPick& pick) {
+  const auto at = [&](LayoutQuantity q) { return claims[q]->at(pick[q]); };
+  if (layout.points > static_cast<std::uint64_t>(kMaxPoints)) {
+    file.fail(at(kPoints), "the file claims " + std::to_string(layout.points) +
+                               " markers, more than the " + std::to_string(kMaxPoints) +
+                               " this reader accepts");
+  }
+  if (layout.points == 0) {
+    file.fail(at(kPoints),
+              "the file has no 3D markers (" + claims[kPoints]->sources(pick[kPoints]) + ": 0)");
+  }
+  if (layout.scale == 0.0) {
+    file.fail(at(kScale), "the point scale factor is 0 (expected a non-zero number)");
+  }
+  if (layout.data_block < 2) {
+    file.fail(at(kDataStart), "the data section starts at block " +
+                                  std::to_string(layout.data_block) + " (expected 2 or more)");
+  }
+  const std::uint64_t present = layout.frames_present(file.size());
+  if (present == 0) {
+    const std::uint64_t claimed = std::max<std::uint64_t>(layout.frames, 1);
+    const std::uint64_t available =
+        layout.data_at() <= file.size() ? file.size() - layout.data_at() : 0;
+    char expected[32];  // claimed frames x frame bytes may pass 2^64: printed from a long double
+    std::snprintf(expected, sizeof expected, "%.0Lf",
+                  static_cast<long double>(claimed) * layout.frame_bytes());
+    file.fail(layout.data_at(),
+              "the data section should hold " + std::string(expected) + " bytes (" + std::to_string(claimed) + " frames x " +
+                  std::to_string(layout.points) + " markers" +
+                  (layout.analog_values
+                       ? " + " + std::to_string(layout.analog_values) + " analog samples"
+                       : "") +
+                  ", " + (layout.float_storage() ? "float" : "int16") + ") but " +
+                  std::to_string(available) + " bytes are present");
+  }
+  const std::uint64_t frames = layout.frames ? std::min(layout.frames, present) : present;
+  if (frames > static_cast<std::uint64_t>(kMaxFrames)) {
+    file.fail(at(kFrames), "the file holds " + std::to_string(frames) + " frames, more than the " +
+                               std::to_string(kMaxFrames) + " this reader accepts");
+  }
+  if (frames * layout.points > kMaxSamples) {
+    file.fail(at(kFrames), std::to_string(frames) + " frames of " + std::to_string(layout.points) +
+                               " markers exceed the " + std::to_string(kMaxSamples) +
+                               " marker samples this reader accepts");
+  }
+}
+
+// Decides what the data section holds (the rules at the top of this file), notes every
+// disagreement and a data section shorter than claimed, and throws when it cannot be read.
+// The layout returned counts in `frames` the frames to read: the claimed ones that are present.
+DataLayout decide_layout(const C3dFile& file, double fps, std::vector<std::string>& notes) {
+  const Claims frames = frame_claims(file);
+  const Claims points = parameter_and_header(file, "markers", "POINT", "USED",
+                                             file.header_word(2), "header word 2", 2);
+  const Claims scale =
+      parameter_and_header(file, "point scale (negative: float storage)", "POINT", "SCALE",
+                           file.header_float(7), "header words 7-8", 12, false);
+  const Claims start = parameter_and_header(file, "data start block", "POINT", "DATA_START",
+                                            file.header_word(9), "header word 9", 16);
+  const Claims analog = analog_claims(file, fps);
+  if (scale.size() == 0) {
+    file.fail(12, "the point scale factor is " + format_value(file.header_float(7)) +
+                      " (expected a non-zero number)");
+  }
+  const LayoutClaims claims{&frames, &points, &scale, &start, &analog};
+  const LayoutPick pick = choose_layout(claims, file.size());
+  DataLayout layout = layout_of(claims, pick);
+  const bool fits = layout.agreement(file.size()) == 2;
+  for (std::size_t q = 0; q < claims.size(); ++q) {
+    if (claims[q]->size() > 1) notes.push_back(claims[q]->disagreement(pick[q], fits));
+  }
+  refuse_unreadable(file, layout, claims, pick);
+
+  const std::uint64_t present = layout.frames_present(file.size());
+  if (layout.frames == 0) {
+    notes.push_back("no frame count above 0 is stated: reading the " + std::to_string(present) +
+                    " whole frames the data section holds");
+    layout.frames = present;
+  } else if (present < layout.frames) {
+    notes.push_back("the data section holds " + std::to_string(present) + " whole frames, not the " +
+                    std::to_string(layout.frames) + " claimed by " +
+                    frames.sources(pick[kFrames]) + ": reading " + std::to_string(present));
+    layout.frames = present;
+  }
+  return layout;
+}
+
 double unit_scale(const C3dFile& file, std::vector<std::string>& notes) {
   const Parameter* p = file.find("POINT", "UNITS");
   const std::vector<std::string> units = file.strings(p);
@@ -324,30 +681,52 @@ double unit_scale(const C3dFile& file, std::vector<std::string>& notes) {
   file.fail(p->data_at, "POINT:UNITS is '" + unit + "' (expected mm, cm, m or in)");
 }
 
-std::vector<std::string> marker_labels(const C3dFile& file, int points) {
-  std::vector<std::string> labels;
-  const Parameter* first = file.find("POINT", "LABELS");
-  if (first == nullptr) {
-    file.fail(file.parameter_start(), "no POINT:LABELS parameter: the " + std::to_string(points) +
-                                          " markers have no names");
-  }
-  labels = file.strings(first);
-  // More than 255 labels continue in LABELS2, LABELS3, ...
-  for (int k = 2; static_cast<int>(labels.size()) < points; ++k) {
-    const Parameter* more = file.find("POINT", "LABELS" + std::to_string(k));
-    if (more == nullptr) break;
+// The strings of POINT:<name> continued in <name>2, <name>3, ... as one list (the C3D user
+// guide, "Additional POINT parameters": each holds at most 255); empty when absent.
+std::vector<std::string> continued_strings(const C3dFile& file, const std::string& name) {
+  std::vector<std::string> out = file.strings(file.find("POINT", name));
+  for (int k = 2;; ++k) {
+    const Parameter* more = file.find("POINT", name + std::to_string(k));
+    if (more == nullptr) return out;
     const std::vector<std::string> extra = file.strings(more);
-    labels.insert(labels.end(), extra.begin(), extra.end());
+    out.insert(out.end(), extra.begin(), extra.end());
   }
-  if (static_cast<int>(labels.size()) < points) {
-    file.fail(first->record_at, "POINT:LABELS names " + std::to_string(labels.size()) +
-                                    " markers but the file has " + std::to_string(points));
+}
+
+// "*3" or "*3-*9": the names given to markers first..last (0-based) that have no label.
+std::string unlabelled_names(std::size_t first, std::size_t last) {
+  const std::string a = "*" + std::to_string(first);
+  return first == last ? a : a + "-*" + std::to_string(last);
+}
+
+// One name per marker from POINT:LABELS, LABELS2, ...; a marker without a label (blank, or
+// past the end of the labels) is named *N, its 0-based index, and a note says which lack one.
+std::vector<std::string> marker_labels(const C3dFile& file, std::size_t points,
+                                       std::vector<std::string>& notes) {
+  std::vector<std::string> labels = continued_strings(file, "LABELS");
+  if (labels.size() < points) {
+    const std::string names = unlabelled_names(labels.size(), points - 1);
+    notes.push_back(file.find("POINT", "LABELS") == nullptr
+                        ? "no POINT:LABELS: the markers are named " + names
+                        : "POINT:LABELS names " + std::to_string(labels.size()) + " of the " +
+                              std::to_string(points) + " markers: the others are named " + names);
   }
-  labels.resize(static_cast<std::size_t>(points));
+  labels.resize(points);
   for (std::size_t k = 0; k < labels.size(); ++k) {
     if (labels[k].empty()) labels[k] = "*" + std::to_string(k);
   }
   return labels;
+}
+
+// POINT:DESCRIPTIONS (continued like the labels) should describe every marker; a note when it
+// describes fewer. labanseg keeps no descriptions: a short list only hints at shifted labels.
+void check_descriptions(const C3dFile& file, std::size_t points, std::vector<std::string>& notes) {
+  if (file.find("POINT", "DESCRIPTIONS") == nullptr) return;
+  const std::size_t described = continued_strings(file, "DESCRIPTIONS").size();
+  if (described < points) {
+    notes.push_back("POINT:DESCRIPTIONS describes " + std::to_string(described) + " of the " +
+                    std::to_string(points) + " markers");
+  }
 }
 
 // Rotation from a lab frame whose up axis is `axis` (0 X, 1 Y, 2 Z) with sign `sign` to Y-up.
@@ -510,105 +889,25 @@ Take parse_c3d(std::string_view bytes, const std::string& path) {
   const ByteReader& in = file.reader();
   std::vector<std::string> notes;
 
-  // Marker count.
-  const Parameter* used_p = file.find("POINT", "USED");
-  const int header_points = file.header_word(2);
-  int points = header_points;
-  if (const auto used = file.number(used_p, 0, true)) {
-    points = static_cast<int>(*used);
-    if (points != header_points) {
-      notes.push_back("header says " + std::to_string(header_points) + " markers, POINT:USED " +
-                      std::to_string(points) + ": using POINT:USED");
-    }
-  }
-  if (points > kMaxPoints) {
-    file.fail(where(used_p, 2), "the file claims " + std::to_string(points) +
-                                    " markers, more than the " + std::to_string(kMaxPoints) +
-                                    " this reader accepts");
-  }
-  if (points == 0) file.fail(where(used_p, 2), "the file has no 3D markers (POINT:USED is 0)");
-
-  // Frame range: header words 4-5, or the 32-bit TRIAL fields of long takes.
-  std::int64_t first_frame = file.header_word(4), last_frame = file.header_word(5);
-  std::size_t frames_at = 6;
-  const Parameter* start_p = file.find("TRIAL", "ACTUAL_START_FIELD");
-  const Parameter* end_p = file.find("TRIAL", "ACTUAL_END_FIELD");
-  if (start_p && end_p && start_p->type == 2 && end_p->type == 2 && start_p->element_count >= 2 &&
-      end_p->element_count >= 2) {
-    const auto field = [&](const Parameter* p) {
-      return static_cast<std::int64_t>(*file.number(p, 0, true)) +
-             (static_cast<std::int64_t>(*file.number(p, 1, true)) << 16);
-    };
-    first_frame = field(start_p);
-    last_frame = field(end_p);
-    frames_at = start_p->record_at;
-  }
-  if (last_frame < first_frame) {
-    file.fail(frames_at, "the last frame (" + std::to_string(last_frame) +
-                             ") comes before the first (" + std::to_string(first_frame) + ")");
-  }
-  const std::int64_t frames64 = last_frame - first_frame + 1;
-  if (frames64 > kMaxFrames) {
-    file.fail(frames_at, "the file claims " + std::to_string(frames64) + " frames, more than the " +
-                             std::to_string(kMaxFrames) + " this reader accepts");
-  }
-  const int frames = static_cast<int>(frames64);
-  if (static_cast<std::uint64_t>(frames) * static_cast<std::uint64_t>(points) > kMaxSamples) {
-    file.fail(frames_at, std::to_string(frames) + " frames of " + std::to_string(points) +
-                             " markers exceed the " + std::to_string(kMaxSamples) +
-                             " marker samples this reader accepts");
-  }
-
-  // Storage, rate, data start, analog samples.
-  const Parameter* scale_p = file.find("POINT", "SCALE");
-  double scale = file.number(scale_p).value_or(file.header_float(7));
-  if (!std::isfinite(scale) || scale == 0.0) {
-    file.fail(where(scale_p, 12), "the point scale factor is " + std::to_string(scale) +
-                                      " (expected a non-zero number)");
-  }
-  const bool float_storage = scale < 0.0;
-  scale = std::abs(scale);
-  const Parameter* rate_p = file.find("POINT", "RATE");
-  const double fps = file.number(rate_p).value_or(file.header_float(11));
-  if (!(fps > 0.0) || !(fps <= 10000.0)) {
-    file.fail(where(rate_p, 20), "the frame rate is " + std::to_string(fps) +
-                                     " (expected more than 0 and at most 10000 fps)");
-  }
-  const Parameter* start_block_p = file.find("POINT", "DATA_START");
-  const std::size_t data_block =
-      static_cast<std::size_t>(file.number(start_block_p, 0, true).value_or(file.header_word(9)));
-  if (data_block < 2) {
-    file.fail(where(start_block_p, 16), "the data section starts at block " +
-                                            std::to_string(data_block) + " (expected 2 or more)");
-  }
-  const std::uint64_t data_at = (data_block - 1) * kBlockBytes;
-  const std::uint64_t analog_per_frame = file.header_word(3);
+  const double fps = decide_rate(file, notes);
+  const DataLayout layout = decide_layout(file, fps, notes);
+  const int frames = static_cast<int>(layout.frames);
+  const std::size_t n = static_cast<std::size_t>(layout.points);
+  const bool float_storage = layout.float_storage();
+  const double scale = std::abs(layout.scale);
   const std::uint64_t element = float_storage ? 4 : 2;
-  const std::uint64_t frame_bytes =
-      (4 * static_cast<std::uint64_t>(points) + analog_per_frame) * element;
-  const std::uint64_t data_bytes = frame_bytes * static_cast<std::uint64_t>(frames);
-  const std::uint64_t available = data_at <= file.size() ? file.size() - data_at : 0;
-  if (data_bytes > available) {
-    file.fail(
-        data_at,
-        "the data section should hold " + std::to_string(data_bytes) + " bytes (" +
-            std::to_string(frames) + " frames x " + std::to_string(points) + " markers" +
-            (analog_per_frame ? " + " + std::to_string(analog_per_frame) + " analog samples" : "") +
-            ", " + (float_storage ? "float" : "int16") + ") but " + std::to_string(available) +
-            " bytes are present");
-  }
 
   const double to_metres = unit_scale(file, notes);
-  const std::vector<std::string> labels = marker_labels(file, points);
+  const std::vector<std::string> labels = marker_labels(file, n, notes);
+  check_descriptions(file, n, notes);
 
   // Read every sample in the lab frame, in metres.
-  const std::size_t n = static_cast<std::size_t>(points);
   std::vector<Eigen::Vector3d> lab(n * static_cast<std::size_t>(frames));
   std::vector<std::uint8_t> present(lab.size(), 1);
   int nan_samples = 0;
   for (int f = 0; f < frames; ++f) {
-    const std::size_t row =
-        static_cast<std::size_t>(data_at + frame_bytes * static_cast<std::uint64_t>(f));
+    const std::size_t row = static_cast<std::size_t>(
+        layout.data_at() + layout.frame_bytes() * static_cast<std::uint64_t>(f));
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t at = row + j * 4 * element;
       double x, y, z, residual;
@@ -664,9 +963,11 @@ Take parse_c3d(std::string_view bytes, const std::string& path) {
   take.present = std::move(present);
 
   const std::string storage = float_storage ? "float" : "int16";
-  take.notes.push_back("C3D: " + std::to_string(points) + " markers, " + storage + " storage, " +
+  const std::int64_t first_frame = first_frame_number(file);
+  take.notes.push_back("C3D: " + std::to_string(n) + " markers, " + storage + " storage, " +
                        processor_name(file.processor()) + " processor, frames " +
-                       std::to_string(first_frame) + "-" + std::to_string(last_frame));
+                       std::to_string(first_frame) + "-" +
+                       std::to_string(first_frame + frames - 1));
   take.notes.push_back(std::string("up axis ") + axis_label(axis, sign) + " " + how +
                        ", turned to Y-up");
   int filled = 0, open = 0;

@@ -25,11 +25,17 @@ namespace labanseg {
 // Native frames: a gap at or below this length is filled by linear interpolation.
 constexpr int kMaxFilledGapFrames = 12;
 
+// Header and parameters that disagree (frame count, marker count, scale, data start, analog
+// samples per frame, rate) are settled by the data present, a data section shorter than
+// claimed reads its whole frames, and markers without labels are named *N: each is a note in
+// Take::notes (the rules are at the top of c3d_loader.cpp).
+//
 // Parses C3D bytes held in memory; `path` names them in errors. Throws InputError
 // "PATH: byte N: ..." for: a file shorter than the header, a wrong key byte, a parameter
 // pointer past the end, parameter records running past their section, an unknown processor
-// type, more than 10000 markers or 10 million frames, a data section longer than the file
-// (bytes expected vs present), bad units, rate or scale, and missing labels.
+// type, no markers or more than 10000, more than 10 million frames, a zero point scale, a data
+// start inside the header, a data section without one whole frame (bytes expected vs
+// present), bad units, and no usable frame rate in POINT:RATE or the header.
 Take parse_c3d(std::string_view bytes, const std::string& path);
 // Reads `path` and parses it (InputError also when the file cannot be read).
 Take load_c3d(const std::string& path);
