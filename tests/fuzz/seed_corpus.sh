@@ -22,6 +22,8 @@ case "$fuzzer" in
       [ -f "$amc" ] && { cat "$f"; printf '\0'; cat "$amc"; } > "$corpus/$(basename "$f").seed"
     done ;;
   fuzz_c3d)
+    # fixtures/c3d: the synthetic Intel/DEC/MIPS takes and the vendor_* files whose header and
+    # parameters disagree with their data (written by tests/authoring/io/c3d_vendor_test.cpp).
     copy "$data"/hdm05/HDM_dg_06-03_03_120.c3d "$fixtures"/c3d/* ;;
   fuzz_gltf)
     copy "$fixtures"/gltf/* ;;
