@@ -47,7 +47,17 @@ if [ -d "$data" ]; then
   good "$data/hdm05/HDM_dg_06-03_03_120.amc" --asf "$data/hdm05/HDM_dg.asf"
   good "$data/hdm05/HDM_dg_06-03_03_120.c3d"
   good "$data/perform-effort/throwing_1_0_1_1.bvh"
-  head -c 100000 "$data/hdm05/HDM_dg_06-03_03_120.c3d" > "$tmp/truncated.c3d"; bad "$tmp/truncated.c3d" "$tmp/truncated.c3d"
+  # A truncated C3D reads the whole frames it still holds (135 of 202), and says so; cut inside
+  # its first frame (data from byte 4608, 704 bytes a frame) it is refused.
+  head -c 100000 "$data/hdm05/HDM_dg_06-03_03_120.c3d" > "$tmp/truncated.c3d"; good "$tmp/truncated.c3d"
+  if grep -q "frames    135 at 120.000 fps" "$tmp/out" &&
+     grep -q "note      the data section holds 135 whole frames, not the 202 claimed" "$tmp/out"; then
+    passes=$((passes + 1))
+  else
+    fail "truncated C3D: $(cat "$tmp/out")"
+  fi
+  head -c 5000 "$data/hdm05/HDM_dg_06-03_03_120.c3d" > "$tmp/first_frame_cut.c3d"
+  bad "$tmp/first_frame_cut.c3d" "$tmp/first_frame_cut.c3d"
   head -c 200000 "$data/cmu86/86_01.amc" > "$tmp/86_01.amc"; cp "$data/cmu86/86.asf" "$tmp/86.asf"
   "$bin" info "$tmp/86_01.amc" > /dev/null 2> "$tmp/err"; rc=$?
   # A truncated AMC ends mid-frame (an error) or on a frame boundary (fewer frames): never a crash.
