@@ -9,52 +9,20 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/take_roles.h"
+#include "c3d_writer.h"
+#include "take_compare.h"
 #include "test_data.h"
 
 using namespace labanseg;
+using namespace labanseg::test;
 
 namespace {
-
-// ---------------------------------------------------------------------------------------
-// Byte helpers (the test writes Intel files and converts them to DEC / MIPS itself).
-
-void put_u16(std::string& b, std::size_t at, std::uint16_t v) {
-  b[at] = static_cast<char>(v & 0xFF);
-  b[at + 1] = static_cast<char>(v >> 8);
-}
-std::uint16_t get_u16(const std::string& b, std::size_t at) {
-  return static_cast<std::uint16_t>(static_cast<std::uint8_t>(b[at]) |
-                                    (static_cast<std::uint8_t>(b[at + 1]) << 8));
-}
-void put_f32(std::string& b, std::size_t at, float v) {
-  std::uint32_t u;
-  std::memcpy(&u, &v, 4);
-  for (int k = 0; k < 4; ++k)
-    b[at + static_cast<std::size_t>(k)] = static_cast<char>((u >> (8 * k)) & 0xFF);
-}
-float get_f32(const std::string& b, std::size_t at) {
-  std::uint32_t u = 0;
-  for (int k = 0; k < 4; ++k)
-    u |= std::uint32_t(static_cast<std::uint8_t>(b[at + static_cast<std::size_t>(k)])) << (8 * k);
-  float v;
-  std::memcpy(&v, &u, 4);
-  return v;
-}
-void append_u16(std::string& b, std::uint16_t v) {
-  b.push_back(static_cast<char>(v & 0xFF));
-  b.push_back(static_cast<char>(v >> 8));
-}
-void append_f32(std::string& b, float v) {
-  b.append(4, '\0');
-  put_f32(b, b.size() - 4, v);
-}
 
 // Where one parameter of an Intel-order file lives.
 struct ParamAt {
@@ -166,136 +134,6 @@ std::string convert(std::string b, Target target) {
   }
   b[(static_cast<std::uint8_t>(b[0]) - 1u) * 512 + 3] =
       static_cast<char>(target == Target::kDec ? 85 : 86);
-  return b;
-}
-
-// ---------------------------------------------------------------------------------------
-// A minimal Intel C3D writer for synthetic takes with known answers.
-
-struct Synthetic {
-  std::vector<std::string> labels;
-  int frames = 0;
-  float rate = 100.0f;
-  float scale = 0.5f;  // < 0: float storage
-  std::string units = "mm";
-  int analog_per_frame = 0;
-  std::vector<std::pair<std::string, std::string>> extra_point_strings;  // e.g. {"Y_SCREEN", "+Y"}
-  // Frame-major positions in file units, and which samples are missing.
-  std::vector<Eigen::Vector3d> xyz;
-  std::vector<bool> missing;
-  Eigen::Vector3d& at(int f, int j) {
-    return xyz[static_cast<std::size_t>(f) * labels.size() + static_cast<std::size_t>(j)];
-  }
-  void resize() {
-    xyz.assign(static_cast<std::size_t>(frames) * labels.size(), Eigen::Vector3d::Zero());
-    missing.assign(xyz.size(), false);
-  }
-  void set_missing(int j, int first, int last) {
-    for (int f = first; f <= last; ++f)
-      missing[static_cast<std::size_t>(f) * labels.size() + static_cast<std::size_t>(j)] = true;
-  }
-};
-
-void append_record(std::string& section, int group, const std::string& name, int element,
-                   const std::vector<int>& dims, const std::string& data) {
-  section.push_back(static_cast<char>(name.size()));
-  section.push_back(static_cast<char>(group));
-  section += name;
-  append_u16(section, static_cast<std::uint16_t>(2 + 2 + dims.size() + data.size() + 1));
-  section.push_back(static_cast<char>(element));
-  section.push_back(static_cast<char>(dims.size()));
-  for (int d : dims) section.push_back(static_cast<char>(d));
-  section += data;
-  section.push_back('\0');  // no description
-}
-
-void append_strings(std::string& section, const std::string& name,
-                    const std::vector<std::string>& values, std::size_t width) {
-  std::string data;
-  for (const std::string& v : values) data += v + std::string(width - v.size(), ' ');
-  append_record(section, 1, name, -1, {static_cast<int>(width), static_cast<int>(values.size())},
-                data);
-}
-
-std::string write_c3d(const Synthetic& s) {
-  const bool floats = s.scale < 0;
-  const std::size_t points = s.labels.size();
-  std::string section;
-  // Group POINT (id 1).
-  section.push_back(5);
-  section.push_back(-1);
-  section += "POINT";
-  append_u16(section, 3);
-  section.push_back('\0');
-  std::string v;
-  append_u16(v, static_cast<std::uint16_t>(points));
-  append_record(section, 1, "USED", 2, {}, v);
-  v.clear();
-  append_f32(v, s.scale);
-  append_record(section, 1, "SCALE", 4, {}, v);
-  v.clear();
-  append_f32(v, s.rate);
-  append_record(section, 1, "RATE", 4, {}, v);
-  append_record(section, 1, "UNITS", -1, {static_cast<int>(s.units.size())}, s.units);
-  for (const auto& [name, value] : s.extra_point_strings) {
-    append_record(section, 1, name, -1, {static_cast<int>(value.size())}, value);
-  }
-  std::size_t width = 4;
-  for (const std::string& l : s.labels) width = std::max(width, l.size());
-  for (std::size_t first = 0, k = 1; first < points; first += 255, ++k) {
-    const std::vector<std::string> chunk(
-        s.labels.begin() + static_cast<std::ptrdiff_t>(first),
-        s.labels.begin() + static_cast<std::ptrdiff_t>(std::min(points, first + 255)));
-    append_strings(section, k == 1 ? "LABELS" : "LABELS" + std::to_string(k), chunk, width);
-  }
-  const std::size_t data_start_at = section.size();
-  append_record(section, 1, "DATA_START", 2, {}, std::string(2, '\0'));
-  section.push_back('\0');  // end of the section
-  section.push_back('\0');
-  const std::size_t blocks = (section.size() + 4 + 511) / 512;
-  const std::uint16_t data_block = static_cast<std::uint16_t>(2 + blocks);
-  put_u16(section, data_start_at + 2 + 10 + 2 + 2, data_block);
-
-  std::string b(512, '\0');
-  b[0] = 2;
-  b[1] = 0x50;
-  put_u16(b, 2, static_cast<std::uint16_t>(points));
-  put_u16(b, 4, static_cast<std::uint16_t>(s.analog_per_frame));
-  put_u16(b, 6, 1);
-  put_u16(b, 8, static_cast<std::uint16_t>(s.frames));
-  put_f32(b, 12, s.scale);
-  put_u16(b, 16, data_block);
-  put_f32(b, 20, s.rate);
-  std::string params(4, '\0');
-  params[1] = 0x50;
-  params[2] = static_cast<char>(blocks);
-  params[3] = 84;
-  params += section;
-  params.resize(blocks * 512, '\0');
-  b += params;
-  for (int f = 0; f < s.frames; ++f) {
-    for (std::size_t j = 0; j < points; ++j) {
-      const std::size_t i = static_cast<std::size_t>(f) * points + j;
-      const Eigen::Vector3d& p = s.xyz[i];
-      if (floats) {
-        for (int c = 0; c < 3; ++c) append_f32(b, static_cast<float>(p[c]));
-        append_f32(b, s.missing[i] ? -1.0f : 1.0f);
-      } else {
-        for (int c = 0; c < 3; ++c) {
-          append_u16(b, static_cast<std::uint16_t>(
-                            static_cast<std::int16_t>(std::lround(p[c] / s.scale))));
-        }
-        append_u16(b, s.missing[i] ? 0xFFFF : 0x0102);
-      }
-    }
-    for (int a = 0; a < s.analog_per_frame; ++a) {  // junk that must be skipped
-      if (floats)
-        append_f32(b, 9999.0f);
-      else
-        append_u16(b, 0x7ABC);
-    }
-  }
-  b.resize((b.size() + 511) / 512 * 512, '\0');
   return b;
 }
 
@@ -447,37 +285,16 @@ TEST_CASE("C3D: malformed files give one-line errors with a byte offset") {
     b[512 + 3] = 99;
     expect_byte_error(b, "unknown processor type 99 (expected 84 Intel, 85 DEC or 86 MIPS)", 515);
   }
-  // Truncated data: 202 frames x 44 markers x 16 bytes from byte 4608.
-  expect_byte_error(good.substr(0, 100000), "should hold 142208 bytes", 4608);
-  expect_byte_error(good.substr(0, 100000), "but 95392 bytes are present", 4608);
+  // Not one whole frame: 44 markers x 16 bytes from byte 4608, 700 bytes present.
+  expect_byte_error(good.substr(0, 4608 + 700), "should hold 142208 bytes", 4608);
+  expect_byte_error(good.substr(0, 4608 + 700), "(202 frames x 44 markers, float)", 4608);
+  expect_byte_error(good.substr(0, 4608 + 700), "but 700 bytes are present", 4608);
   {
-    std::string b = good;
+    std::string b = good;  // header and POINT:USED agree on a count this reader refuses
     put_u16(b, params.at("POINT:USED").data, 20000);
+    put_u16(b, 2, 20000);
     expect_byte_error(b, "claims 20000 markers, more than the 10000",
                       params.at("POINT:USED").record);
-  }
-  {
-    std::string b = good;
-    put_u16(b, params.at("POINT:USED").data, 60);  // 60 markers: data and labels fall short
-    expect_byte_error(b, "but 142208 bytes are present", 4608);
-  }
-  {
-    std::string b = good;  // a 32-bit end field of 2^31 frames
-    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data + 2, 0x7FFF);
-    expect_byte_error(b, "more than the 10000000 this reader accepts",
-                      params.at("TRIAL:ACTUAL_START_FIELD").record);
-  }
-  {
-    std::string b = good;  // 1000 frames more than stored
-    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data, 3126 + 1000);
-    expect_byte_error(b, "1202 frames x 44 markers", 4608);
-  }
-  {
-    std::string b = good;  // the header alone (no TRIAL fields): last frame before the first
-    const ParamAt& end_field = params.at("TRIAL:ACTUAL_END_FIELD");
-    b[end_field.record + 2] = 'X';  // rename the parameter so the header words count
-    put_u16(b, 8, 100);
-    expect_byte_error(b, "the last frame (100) comes before the first (2925)", 6);
   }
   {
     std::string b = good;  // POINT:LABELS claims 255 x 255 characters
@@ -500,26 +317,102 @@ TEST_CASE("C3D: malformed files give one-line errors with a byte offset") {
   }
   {
     std::string b = good;
-    b[params.at("POINT:LABELS").record + 7] = 'Z';  // "LABELS" -> "LABELZ"
-    expect_byte_error(b, "no POINT:LABELS parameter", 512);
-  }
-  {
-    std::string b = good;  // 40 labels for 44 markers
-    b[params.at("POINT:LABELS").data - 1] = 40;
-    expect_byte_error(b, "POINT:LABELS names 40 markers but the file has 44",
-                      params.at("POINT:LABELS").record);
-  }
-  {
-    std::string b = good;
     const ParamAt& units = params.at("POINT:UNITS");
     b[units.data] = 'f';
     b[units.data + 1] = 't';
     expect_byte_error(b, "POINT:UNITS is 'ft' (expected mm, cm, m or in)", units.data);
   }
   {
+    std::string b = good;  // neither POINT:RATE nor the header holds a usable rate
+    put_f32(b, params.at("POINT:RATE").data, -5.0f);
+    put_f32(b, 20, -5.0f);
+    expect_byte_error(b, "the frame rate is -5", params.at("POINT:RATE").record);
+  }
+}
+
+TEST_CASE("C3D: HDM05 bytes whose header and parameters disagree read what the data holds") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::string good = read_file_bytes(hdm05_c3d_path());
+  const Take reference = parse_c3d(good, "hdm05.c3d");
+  const std::map<std::string, ParamAt> params = parameter_map(good);
+  const auto same_samples = [&](const Take& take, int frames) {
+    REQUIRE(take.frame_count == frames);
+    REQUIRE(take.skeleton.joint_count() == 44);
+    bool same = true;
+    for (std::size_t i = 0; i < take.local.size(); ++i) {
+      same &= take.local[i].translation == reference.local[i].translation;
+    }
+    CHECK(same);
+  };
+  const auto read = [](const std::string& b) {
+    const Take take = parse_c3d(b, "changed.c3d");
+    for (const std::string& n : take.notes) MESSAGE(n);
+    return take;
+  };
+  SUBCASE("a truncated file reads its whole frames") {
+    // 95392 bytes of data from byte 4608: 135 frames of 704 bytes.
+    const Take take = read(good.substr(0, 100000));
+    same_samples(take, 135);
+    CHECK(has_note(take, "the data section holds 135 whole frames, not the 202 claimed by "
+                         "POINT:FRAMES and TRIAL:ACTUAL_START_FIELD/END_FIELD (frames 2925-3126) "
+                         "and header words 4-5 (frames 2925-3126): reading 135"));
+    CHECK(has_note(take, "C3D: 44 markers, float storage, Intel processor, frames 2925-3059"));
+  }
+  SUBCASE("POINT:USED 60 where the header and the data say 44") {
+    std::string b = good;
+    put_u16(b, params.at("POINT:USED").data, 60);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(has_note(take, "markers: POINT:USED says 60, header word 2 says 44; using 44 from header "
+                         "word 2, which the data section fits"));
+  }
+  SUBCASE("TRIAL fields that count 1000 frames more than POINT:FRAMES and the data") {
+    std::string b = good;
+    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data, 3126 + 1000);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(has_note(take, "frames: POINT:FRAMES and header words 4-5 (frames 2925-3126) say 202, "
+                         "TRIAL:ACTUAL_START_FIELD/END_FIELD (frames 2925-4126) says 1202; using "
+                         "202 from POINT:FRAMES and header words 4-5 (frames 2925-3126), which "
+                         "the data section fits"));
+  }
+  SUBCASE("a 32-bit TRIAL end of 2^31 frames") {
+    std::string b = good;
+    put_u16(b, params.at("TRIAL:ACTUAL_END_FIELD").data + 2, 0x7FFF);
+    same_samples(read(b), 202);
+  }
+  SUBCASE("a header whose last frame comes before its first") {
+    std::string b = good;
+    put_u16(b, 8, 100);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(has_note(take, "header words 4-5 (frames 2925-100) says -2824"));
+  }
+  SUBCASE("a POINT:RATE of -5 where the header says 120") {
     std::string b = good;
     put_f32(b, params.at("POINT:RATE").data, -5.0f);
-    expect_byte_error(b, "the frame rate is -5", params.at("POINT:RATE").record);
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(take.fps == 120.0);
+    CHECK(has_note(take, "frame rate: POINT:RATE says -5, header words 11-12 says 120; using 120 "
+                         "from header words 11-12"));
+  }
+  SUBCASE("no POINT:LABELS") {
+    std::string b = good;
+    b[params.at("POINT:LABELS").record + 7] = 'Z';  // "LABELS" -> "LABELZ"
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(take.skeleton.joints[3].name == "*3");
+    CHECK(has_note(take, "no POINT:LABELS: the markers are named *0-*43"));
+  }
+  SUBCASE("40 labels for 44 markers") {
+    std::string b = good;
+    b[params.at("POINT:LABELS").data - 1] = 40;
+    const Take take = read(b);
+    same_samples(take, 202);
+    CHECK(take.skeleton.joints[39].name == "Daniel:RSHN");
+    CHECK(take.skeleton.joints[40].name == "*40");
+    CHECK(has_note(take, "POINT:LABELS names 40 of the 44 markers: the others are named *40-*43"));
   }
 }
 
@@ -740,11 +633,9 @@ TEST_CASE("C3D: committed synthetic fixtures match the writer and read in all th
   for (const auto& entry : expected) {
     const std::string& name = entry.first;  // not a structured binding: CAPTURE uses a lambda
     const std::string& bytes = entry.second;
-    const std::string path = test::source_path("tests/fixtures/c3d/" + name);
-    if (write) std::ofstream(path, std::ios::binary) << bytes;
     CAPTURE(name);
-    CHECK(read_file_bytes(path) == bytes);  // LABANSEG_WRITE_FIXTURES=1 regenerates them
-    const Take take = load_c3d(path);
+    check_committed_fixture("tests/fixtures/c3d/" + name, bytes, write);
+    const Take take = load_c3d(test::source_path("tests/fixtures/c3d/" + name));
     REQUIRE(take.skeleton.joint_count() == 5);
     CHECK(take.frame_count == 40);
     CHECK(take.fps == 60.0);
