@@ -23,25 +23,29 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// 86_01.amc -> 86.asf beside it; else the only .asf in the folder.
+// The .asf beside an .amc: the one whose name the .amc's name starts with, up to a separator
+// (86_01.amc -> 86.asf, HDM_dg_06-03_03_120.amc -> HDM_dg.asf; the longest such name when
+// several do); else the only .asf in the folder.
 std::string find_asf_for(const std::string& amc_path) {
   const fs::path amc(amc_path);
   const std::string stem = amc.stem().string();
   const fs::path folder = amc.has_parent_path() ? amc.parent_path() : fs::path(".");
-  const std::size_t underscore = stem.find('_');
-  if (underscore != std::string::npos) {
-    const fs::path subject = folder / (stem.substr(0, underscore) + ".asf");
-    if (fs::exists(subject)) return subject.string();
-  }
   std::vector<fs::path> found;
+  fs::path named;  // the longest .asf name that the .amc's name starts with
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    if (lower_extension(entry.path().string()) == ".asf") found.push_back(entry.path());
+    if (lower_extension(entry.path().string()) != ".asf") continue;
+    found.push_back(entry.path());
+    const std::string subject = entry.path().stem().string();
+    const bool starts = stem.size() > subject.size() && stem.compare(0, subject.size(), subject) == 0 &&
+                        !std::isalnum(static_cast<unsigned char>(stem[subject.size()]));
+    if (starts && subject.size() > named.stem().string().size()) named = entry.path();
   }
+  if (!named.empty()) return named.string();
   if (found.size() == 1) return found.front().string();
   throw InputError::in_file(amc_path, found.empty()
       ? "no .asf skeleton beside this .amc (give one with --asf FILE)"
-      : "several .asf files beside this .amc; choose one with --asf FILE");
+      : "several .asf files beside this .amc and none its name starts with; choose one with --asf FILE");
 }
 
 }  // namespace

@@ -8,8 +8,9 @@
 namespace labanseg {
 
 struct LoadOptions {
-  // ASF/AMC: the skeleton file for an .amc. Empty: the .asf beside it named after the
-  // subject (86_01.amc -> 86.asf), else the only .asf in that folder.
+  // ASF/AMC: the skeleton file for an .amc. Empty: the .asf beside it whose name the .amc's
+  // starts with, up to a separator (86_01.amc -> 86.asf, HDM_dg_06-03_03_120.amc ->
+  // HDM_dg.asf; the longest such), else the only .asf in that folder.
   std::string asf_path;
   // glTF: the animation to read (by name); empty: the first.
   std::string animation;
