@@ -45,6 +45,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(LABANSEG_BUILD_EDITOR)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(TinyGLTF REQUIRED)
+  # FBX takes (editor/src/authoring/io/fbx_*.cpp); docs/fbx.md says why Assimp.
+  find_package(assimp 5.2 REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 endif()

@@ -3,7 +3,7 @@
 # Sources are grouped by what they do (src/skeleton, features, effort, ensemble, stream, support);
 # the public headers stay one flat folder, labanseg/runtime/.
 labanseg_layer(runtime DIRS runtime/src runtime/include INCLUDE_ROOTS runtime/include runtime/src
-  FORBID "^GLFW/" "^imgui" "^glm/" "^tiny_gltf" "^nlohmann/" "^stb/" "^GL/" "^doctest/")
+  FORBID "^GLFW/" "^imgui" "^glm/" "^tiny_gltf" "^nlohmann/" "^stb/" "^GL/" "^doctest/" "^assimp/")
 file(GLOB LABANSEG_RUNTIME_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp")
 add_library(labanseg_runtime STATIC ${LABANSEG_RUNTIME_SOURCES})
 add_library(labanseg::runtime ALIAS labanseg_runtime)

@@ -3,7 +3,7 @@
 # reached already); docs/architecture.md draws the graph and says what each folder owns, and the
 # `layering` test fails on an #include that points up it or across it.
 labanseg_add_concern(io USES runtime
-  PRIVATE_LIBS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  PRIVATE_LIBS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF assimp::assimp)
 labanseg_add_concern(picture USES io PRIVATE_LIBS PkgConfig::STB)
 labanseg_add_concern(effort USES picture)
 labanseg_add_concern(segmentation USES picture PRIVATE_LIBS nlohmann_json::nlohmann_json)

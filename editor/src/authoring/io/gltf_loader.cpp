@@ -514,6 +514,8 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
   // World transforms of the relevant nodes, then joint-relative locals.
   bool non_uniform = false;
   std::vector<Trs> world(static_cast<std::size_t>(node_count));
+  std::vector<Eigen::Vector3d> joint_position(jn);
+  std::vector<Eigen::Quaterniond> joint_rotation(jn);
   const auto evaluate = [&](const double* time, std::vector<LocalTransform>& out) {
     for (int n : relevant) {
       Trs local = rest[static_cast<std::size_t>(n)];
@@ -527,17 +529,10 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
     }
     for (std::size_t j = 0; j < jn; ++j) {
       const Trs& w = world[static_cast<std::size_t>(joints[j])];
-      const int pj = take.skeleton.joints[j].parent;
-      if (pj < 0) {
-        out[j].translation = w.t;
-        out[j].rotation = w.r;
-      } else {
-        const Trs& pw = world[static_cast<std::size_t>(joints[static_cast<std::size_t>(pj)])];
-        const Eigen::Quaterniond inv = pw.r.conjugate();
-        out[j].translation = inv * (w.t - pw.t);
-        out[j].rotation = (inv * w.r).normalized();
-      }
+      joint_position[j] = w.t;
+      joint_rotation[j] = w.r;
     }
+    local_from_world(take.skeleton, joint_position.data(), joint_rotation.data(), out.data());
   };
   std::vector<LocalTransform> pose(jn);
   evaluate(nullptr, pose);

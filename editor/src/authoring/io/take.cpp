@@ -12,6 +12,7 @@ const char* format_name(TakeFormat format) {
     case TakeFormat::kAsfAmc: return "ASF/AMC";
     case TakeFormat::kC3d: return "C3D";
     case TakeFormat::kGltf: return "glTF";
+    case TakeFormat::kFbx: return "FBX";
   }
   return "unknown";
 }
@@ -68,6 +69,21 @@ WorldTracks forward_kinematics(const Take& take) {
     std::copy(rotation.begin(), rotation.end(), tracks.rotation.begin() + f * n);
   }
   return tracks;
+}
+
+void local_from_world(const Skeleton& skeleton, const Eigen::Vector3d* position,
+                      const Eigen::Quaterniond* rotation, LocalTransform* local) {
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const int parent = skeleton.joints[j].parent;
+    if (parent < 0) {
+      local[j].translation = position[j];
+      local[j].rotation = rotation[j];
+      continue;
+    }
+    const Eigen::Quaterniond inverse = rotation[parent].conjugate();
+    local[j].translation = inverse * (position[j] - position[parent]);
+    local[j].rotation = (inverse * rotation[j]).normalized();
+  }
 }
 
 void validate_take(const Take& take) {

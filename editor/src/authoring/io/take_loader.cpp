@@ -8,6 +8,7 @@
 #include "labanseg/authoring/io/asf_amc_loader.h"
 #include "labanseg/authoring/io/bvh_loader.h"
 #include "labanseg/authoring/io/c3d_loader.h"
+#include "labanseg/authoring/io/fbx_loader.h"
 #include "labanseg/authoring/io/gltf_loader.h"
 #include "labanseg/authoring/io/input_error.h"
 
@@ -46,6 +47,17 @@ std::string find_asf_for(const std::string& amc_path) {
 
 }  // namespace
 
+const std::vector<std::string>& take_extensions() {
+  static const std::vector<std::string> extensions = {".bvh", ".amc", ".c3d", ".gltf", ".glb", ".fbx"};
+  return extensions;
+}
+
+bool is_take_extension(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  const std::vector<std::string>& known = take_extensions();
+  return std::find(known.begin(), known.end(), ext) != known.end();
+}
+
 std::string read_file_bytes(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError::in_file(path, "is a folder, not a file");
@@ -77,8 +89,10 @@ Take load_take(const std::string& path, const LoadOptions& options) {
   }
   if (ext == ".c3d") return load_c3d(path);
   if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options.animation);
-  throw InputError::in_file(path, "unknown take format '" + ext +
-                                      "' (expected .bvh, .amc, .c3d, .gltf or .glb)");
+  if (ext == ".fbx") return load_fbx(path, options.animation);
+  std::string expected;
+  for (const std::string& e : take_extensions()) expected += (expected.empty() ? "" : ", ") + e;
+  throw InputError::in_file(path, "unknown take format '" + ext + "' (expected " + expected + ")");
 }
 
 }  // namespace labanseg

@@ -17,8 +17,8 @@
 
 namespace labanseg {
 
-enum class TakeFormat { kBvh, kAsfAmc, kC3d, kGltf };
-const char* format_name(TakeFormat format);  // "BVH", "ASF/AMC", "C3D", "glTF"
+enum class TakeFormat { kBvh, kAsfAmc, kC3d, kGltf, kFbx };
+const char* format_name(TakeFormat format);  // "BVH", "ASF/AMC", "C3D", "glTF", "FBX"
 
 // How a source file stores a joint's motion, kept for `info` and for writers.
 enum class Channel : std::uint8_t { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
@@ -45,6 +45,14 @@ struct LocalTransform {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
 };
 
+// One animation a file holds (an FBX animation stack), listed by `labanseg info` so a user can
+// choose one with --take NAME (LoadOptions::animation).
+struct TakeAnimation {
+  std::string name;
+  double duration_s = 0.0;  // seconds, from the stack's start to its stop
+  bool selected = false;    // the one this take was read from
+};
+
 // A gap in marker data: joint `joint` is missing on native frames [first, last] (0-based).
 struct Gap {
   int joint = 0;
@@ -66,6 +74,9 @@ struct Take {
   std::vector<std::uint8_t> present;
   std::vector<Gap> gaps;           // every gap found, filled or not
   std::vector<std::string> notes;  // loader remarks a user should see (units assumed, ...)
+  // Every animation of a file that holds several (FBX stacks), in file order; empty for formats
+  // with one motion per file.
+  std::vector<TakeAnimation> animations;
 
   double duration_s() const { return frame_count > 1 ? (frame_count - 1) / fps : 0.0; }
   const LocalTransform& local_at(int frame, int joint) const {
@@ -97,6 +108,11 @@ void forward_kinematics(const Take& take, int frame, std::vector<Eigen::Vector3d
                         std::vector<Eigen::Quaterniond>& rotation);
 // Forward kinematics of every frame.
 WorldTracks forward_kinematics(const Take& take);
+// The inverse, for loaders that evaluate world transforms: each joint's local transform relative
+// to its parent's world transform (world itself for a root). `position`, `rotation` and `local`
+// hold skeleton.joint_count() entries; forward kinematics of `local` gives `position` back.
+void local_from_world(const Skeleton& skeleton, const Eigen::Vector3d* position,
+                      const Eigen::Quaterniond* rotation, LocalTransform* local);
 
 // Throws InputError naming the problem when the take is not internally consistent
 // (sizes, parent order, non-finite values, fps). Every loader calls it before returning.

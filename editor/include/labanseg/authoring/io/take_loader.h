@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "labanseg/authoring/io/take.h"
 
@@ -11,7 +12,8 @@ struct LoadOptions {
   // ASF/AMC: the skeleton file for an .amc. Empty: the .asf beside it named after the
   // subject (86_01.amc -> 86.asf), else the only .asf in that folder.
   std::string asf_path;
-  // glTF: the animation to read (by name); empty: the first.
+  // glTF: the animation, FBX: the animation stack to read, by name (the CLI's --take NAME);
+  // empty: the first. `labanseg info` lists them (Take::animations for FBX).
   std::string animation;
   // A role-map JSON file (take_roles.h) for the take's joint roles; empty: every role is
   // detected from the names. load_take itself does not read it: the callers that give a take
@@ -19,8 +21,14 @@ struct LoadOptions {
   std::string roles_path;
 };
 
-// Reads a take, choosing the reader by extension (.bvh, .amc, .asf+.amc, .c3d, .gltf, .glb).
-// Throws InputError ("PATH:LINE: ..." or "PATH: byte N: ...") on anything it cannot read.
+// The extensions load_take reads as takes, lower case with the dot: .bvh .amc .c3d .gltf .glb
+// .fbx (file browsers and folder scans list these; .asf is the skeleton beside an .amc).
+const std::vector<std::string>& take_extensions();
+// True when `path`'s extension, in any case, is one of take_extensions().
+bool is_take_extension(const std::string& path);
+
+// Reads a take, choosing the reader by extension (.bvh, .amc, .asf+.amc, .c3d, .gltf, .glb,
+// .fbx). Throws InputError ("PATH:LINE: ..." or "PATH: byte N: ...") on anything it cannot read.
 Take load_take(const std::string& path, const LoadOptions& options = {});
 
 // Reads a whole file into memory; throws InputError when it cannot be opened or read, or
