@@ -37,6 +37,8 @@ for f in "$fixtures"/asf/bad_*.asf; do bad "$f" "$fixtures/asf/two_bone.amc" --a
 head -c 3000 /dev/urandom > "$tmp/random.c3d"; bad "$tmp/random.c3d" "$tmp/random.c3d"
 head -c 3000 /dev/urandom > "$tmp/random.glb"; bad "$tmp/random.glb" "$tmp/random.glb"
 head -c 3000 /dev/urandom > "$tmp/random.bvh"; bad "$tmp/random.bvh" "$tmp/random.bvh"
+head -c 3000 /dev/urandom > "$tmp/random.fbx"; bad "$tmp/random.fbx" "$tmp/random.fbx"
+for f in "$fixtures"/fbx/bad_*.fbx; do bad "$f" "$f"; done
 : > "$tmp/empty.amc"; bad "$tmp/empty.amc" "$tmp/empty.amc" --asf "$fixtures/asf/two_bone.asf"
 bad "$tmp/missing.bvh" "$tmp/missing.bvh"
 bad "$tmp/take.xyz" "$tmp/take.xyz"

@@ -22,6 +22,7 @@
 #include "labanseg/authoring/effort/effort_model_builder.h"
 #include "labanseg/authoring/export/gltf_writer.h"
 #include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take_loader.h"
 #include "skeleton_renderer.h"
 
 namespace labanseg {
@@ -30,7 +31,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kTakeExtensions = {".bvh", ".amc", ".c3d", ".gltf", ".glb"};
 const std::vector<std::string> kProjectExtensions = {".lsproj", ".json"};
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -498,7 +498,7 @@ void EditorApp::draw_menu_bar() {
   ui_.menu_bar_height = ImGui::GetWindowSize().y;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open take...")) {
-      browser_.open(FileBrowser::Mode::kOpen, "Open take", "open", kTakeExtensions);
+      browser_.open(FileBrowser::Mode::kOpen, "Open take", "open", take_extensions());
     }
     if (ImGui::MenuItem("Open project...")) {
       browser_.open(FileBrowser::Mode::kOpen, "Open project", "open", kProjectExtensions);

@@ -19,7 +19,7 @@ const char* kUsage =
     "                       [--method NAME] [--roles FILE.json] [--autosave-seconds S] [--size WxH]\n"
     "                       [--screenshot FILE.png [--frames N] [--panel-screenshots PREFIX]]\n"
     "                       [--bench [--bench-frames N]]\n"
-    "  TAKE: .bvh, .amc (with its .asf beside it), .c3d, .gltf, .glb; drop files on the window too.\n"
+    "  TAKE: .bvh, .amc (with its .asf beside it), .c3d, .gltf, .glb, .fbx; drop files on the window too.\n"
     "  --roles maps joint roles for the takes it opens ({\"left_wrist\": \"Hand_L\", ...}); a project\n"
     "  saved from such a take keeps the file.\n"
     "  --screenshot writes the window after loading (headless: run under xvfb-run) and exits.\n"

@@ -139,7 +139,7 @@ void draw_viewport_panel(EditorDocument& doc, EditorUiState& ui) {
   }
   const LoadedTake* take = doc.take();
   if (take == nullptr) {
-    empty_message("No take open.\n\nFile > Open take (BVH, ASF/AMC, C3D, glTF), drop a file on the window, "
+    empty_message("No take open.\n\nFile > Open take (BVH, ASF/AMC, C3D, glTF, FBX), drop a file on the window, "
                   "or start with `labanseg-editor TAKE`.");
     ImGui::End();
     return;

@@ -1,5 +1,5 @@
 // `labanseg export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE]
-//   [--state-machine IN.json] [--sidecar OUT.json] [--asf FILE.asf] --out FILE.glb`:
+//   [--state-machine IN.json] [--sidecar OUT.json] [--asf FILE.asf] [--take NAME] --out FILE.glb`:
 // the accepted segments of a take as glTF clips with their state machine (docs/export.md).
 // Everything is read and checked before anything is written; each output is written
 // atomically, so an existing file is either replaced whole or left as it was.
@@ -19,7 +19,7 @@ namespace labanseg::cli {
 int run_export(int argc, char** argv) {
   const Args args(argc, argv, 2, {});
   args.allow_only(
-      {"--segments", "--accept", "--names", "--state-machine", "--sidecar", "--asf", "--out"});
+      {"--segments", "--accept", "--names", "--state-machine", "--sidecar", "--asf", "--take", "--out"});
   if (args.positional().size() != 1) throw UsageError{"expected one TAKE file"};
   if (!args.has("--segments")) throw UsageError{"--segments FILE.json is required"};
   const std::string out = args.value("--out");
@@ -35,6 +35,7 @@ int run_export(int argc, char** argv) {
   const ClipSelection selection = parse_clip_selection(args.value("--accept", "all"), "--accept");
   LoadOptions load;
   load.asf_path = args.value("--asf");
+  load.animation = args.value("--take");
   const Take take = load_take(args.positional()[0], load);
   const std::string segments_path = args.value("--segments");
   const SegmentsFile segments = read_segments_file(segments_path);

@@ -1,6 +1,7 @@
-// `labanseg info TAKE [--json] [--asf FILE.asf] [--roles FILE.json]`: what a take holds and
-// whether the method can read it; every role with the joint(s) taken for it and where it came
-// from (detected, or the roles file).
+// `labanseg info TAKE [--json] [--asf FILE.asf] [--take NAME] [--roles FILE.json]`: what a take
+// holds and whether the method can read it; every role with the joint(s) taken for it and where
+// it came from (detected, or the roles file); for a file of animations (FBX stacks, glTF),
+// each with its length and which one was read (--take NAME chooses).
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -14,10 +15,11 @@ namespace labanseg::cli {
 
 int run_info(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--json"});
-  args.allow_only({"--json", "--asf", "--roles"});
+  args.allow_only({"--json", "--asf", "--take", "--roles"});
   if (args.positional().size() != 1) throw UsageError{"expected one TAKE file"};
   LoadOptions options;
   options.asf_path = args.value("--asf");
+  options.animation = args.value("--take");
   const Take take = load_take(args.positional()[0], options);
   const std::string roles_path = args.value("--roles");
   RoleSources sources;
@@ -65,6 +67,11 @@ int run_info(int argc, char** argv) {
                       {"first_frame", g.first + 1}, {"last_frame", g.last + 1}, {"filled", g.filled}});
     }
     j["gaps"] = gaps;
+    nlohmann::json animations = nlohmann::json::array();
+    for (const TakeAnimation& a : take.animations) {
+      animations.push_back({{"name", a.name}, {"duration_s", a.duration_s}, {"selected", a.selected}});
+    }
+    j["animations"] = animations;
     j["notes"] = take.notes;
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
@@ -91,6 +98,11 @@ int run_info(int argc, char** argv) {
     std::printf("          %s frames %d-%d%s\n",
                 take.skeleton.joints[static_cast<std::size_t>(g.joint)].name.c_str(), g.first + 1,
                 g.last + 1, g.filled ? " (interpolated)" : "");
+  }
+  for (std::size_t a = 0; a < take.animations.size(); ++a) {
+    const TakeAnimation& anim = take.animations[a];
+    std::printf("%s'%s' %.3f s%s\n", a == 0 ? "takes     " : "          ", anim.name.c_str(),
+                anim.duration_s, anim.selected ? " (read; --take NAME chooses)" : "");
   }
   for (const std::string& note : take.notes) std::printf("note      %s\n", note.c_str());
   return 0;

@@ -19,10 +19,10 @@ struct Command {
 
 const Command kCommands[] = {
     {"info", labanseg::cli::run_info,
-     "info TAKE [--json] [--asf FILE.asf] [--roles FILE.json]   format, joints, roles, frames, fps, gaps"},
+     "info TAKE [--json] [--asf FILE.asf] [--take NAME] [--roles FILE.json]   format, joints, roles, frames, fps, gaps, FBX stacks"},
     {"segment", labanseg::cli::run_segment,
      "segment TAKE [--method lma|lma-paper|velocity|kcs|pca|grid|random] [--model MODEL] [--search pruned|dense] "
-     "[--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png] [--truth CSV] [--threads N] [--asf FILE.asf] [--roles FILE.json]"},
+     "[--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png] [--truth CSV] [--threads N] [--asf FILE.asf] [--take NAME] [--roles FILE.json]"},
     {"bench", labanseg::cli::run_bench, "bench [--only NAME]   benchmarks: figure, target, ratio"},
     {"eval", labanseg::cli::run_eval,
      "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--roles FILE.json] [--json] [--chart FILE.png] [--downstream] | eval --suite FILE [--source NAME] ... | eval --list-features   Table 3 (and 4): methods against manual segments"},
@@ -38,7 +38,7 @@ const Command kCommands[] = {
      "effort TAKE... [--model MODEL] [--start-frame A --end-frame B] [--arm auto|left|right] [--roles FILE.json] [--no-standardize] [--json]   Effort of whole takes or a frame range"},
     {"export", labanseg::cli::run_export,
      "export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE] [--state-machine IN.json] [--sidecar OUT.json]\n"
-     "                   [--asf FILE.asf] --out FILE.glb   accepted segments as glTF clips + state machine (docs/export.md)"},
+     "                   [--asf FILE.asf] [--take NAME] --out FILE.glb   accepted segments as glTF clips + state machine (docs/export.md)"},
     {"batch", labanseg::cli::run_batch,
      "batch INPUT... --out DIR [--method M] [--params FILE] [--model MODEL] [--search pruned|dense] [--arm left|right|both] [--roles FILE.json]\n"
      "                   [--shard I/N | --shard-count N] [--jobs K] [--threads N] [--heatmaps] | batch --merge DIR\n"

@@ -1,6 +1,7 @@
 // `labanseg segment TAKE [--method M] [--model MODEL] [--search pruned|dense]
 //   [--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png]
-//   [--truth CSV] [--threads N]`: the product's main job.
+//   [--truth CSV] [--threads N] [--asf FILE.asf] [--take NAME] [--roles FILE.json]`: the product's
+//   main job. --take names the FBX animation stack (or glTF animation) to segment.
 #include <cstdio>
 #include <thread>
 
@@ -39,7 +40,7 @@ void print_summary(const SegmentsFile& file) {
 int run_segment(int argc, char** argv) {
   const Args args(argc, argv, 2, {});
   args.allow_only({"--method", "--model", "--search", "--arm", "--params", "--out", "--heatmap", "--truth",
-                   "--threads", "--asf", "--roles"});
+                   "--threads", "--asf", "--take", "--roles"});
   if (args.positional().size() != 1) throw UsageError{"expected one TAKE file"};
   const MethodChoice method = method_choice(args);
   const long long threads = args.integer("--threads", std::max(1u, std::thread::hardware_concurrency()));
@@ -51,6 +52,7 @@ int run_segment(int argc, char** argv) {
   TakeSegmentationRequest request;
   request.take_path = args.positional()[0];
   request.load.asf_path = args.value("--asf");
+  request.load.animation = args.value("--take");
   request.load.roles_path = args.value("--roles");
   request.method = method.name;
   request.params = method.params;

@@ -1,23 +1,18 @@
 #include "labanseg/authoring/batch/batch_inputs.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/io/take_loader.h"
 
 namespace fs = std::filesystem;
 
 namespace labanseg {
 
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool is_hidden(const fs::path& p) {
   const std::string name = p.filename().string();
@@ -50,7 +45,9 @@ class TakeCollector {
     } else if (is_take_file(path.string())) {
       add_file(path, relative);
     } else {
-      throw InputError(where + ": not a take file (.bvh, .amc, .c3d, .gltf, .glb) or a folder");
+      std::string known;
+      for (const std::string& e : take_extensions()) known += (known.empty() ? "" : ", ") + e;
+      throw InputError(where + ": not a take file (" + known + ") or a folder");
     }
   }
 
@@ -123,10 +120,7 @@ class TakeCollector {
 
 }  // namespace
 
-bool is_take_file(const std::string& path) {
-  const std::string ext = lower(fs::path(path).extension().string());
-  return ext == ".bvh" || ext == ".amc" || ext == ".c3d" || ext == ".gltf" || ext == ".glb";
-}
+bool is_take_file(const std::string& path) { return is_take_extension(path); }
 
 std::vector<BatchTake> collect_batch_takes(const std::vector<std::string>& inputs, std::vector<std::string>* notes) {
   TakeCollector collector(notes);

@@ -550,6 +550,24 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
 
   char span[96];
   std::snprintf(span, sizeof span, "keys %.4g..%.4g s resampled at %g fps", t0, t1, fps);
+  // Every animation with its length, from its samplers' input accessors' min/max (the spec
+  // requires them on animation inputs; an animation without them lists 0 s).
+  for (std::size_t a = 0; a < model.animations.size(); ++a) {
+    TakeAnimation entry;
+    entry.name = model.animations[a].name.empty() ? "#" + std::to_string(a) : model.animations[a].name;
+    entry.selected = a == which;
+    double first = INFINITY, last = -INFINITY;
+    for (const tinygltf::AnimationSampler& sampler : model.animations[a].samplers) {
+      if (sampler.input < 0 || static_cast<std::size_t>(sampler.input) >= model.accessors.size()) continue;
+      const tinygltf::Accessor& input = model.accessors[static_cast<std::size_t>(sampler.input)];
+      if (input.minValues.size() == 1 && input.maxValues.size() == 1) {
+        first = std::min(first, input.minValues[0]);
+        last = std::max(last, input.maxValues[0]);
+      }
+    }
+    entry.duration_s = std::isfinite(last - first) && last > first ? last - first : 0.0;
+    take.animations.push_back(std::move(entry));
+  }
   take.notes.push_back("glTF: " + anim_label + " (" + std::to_string(which + 1) + " of " +
                        std::to_string(model.animations.size()) + "), " + std::to_string(jn) +
                        " joints from " + source + ", " + span);

@@ -15,7 +15,8 @@ struct BatchTake {
   std::uintmax_t bytes = 0;  // file size: the shard rule balances it
 };
 
-// True for the extensions load_take() reads as a take: .bvh .amc .c3d .gltf .glb (any case).
+// True for the extensions load_take() reads as a take (take_extensions(): .bvh .amc .c3d .gltf
+// .glb .fbx, any case).
 // An .asf alone is a skeleton, not a take.
 bool is_take_file(const std::string& path);
 

@@ -45,8 +45,8 @@ struct LocalTransform {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
 };
 
-// One animation a file holds (an FBX animation stack), listed by `labanseg info` so a user can
-// choose one with --take NAME (LoadOptions::animation).
+// One animation a file holds (an FBX animation stack, a glTF animation), listed by `labanseg
+// info` so a user can choose one with --take NAME (LoadOptions::animation).
 struct TakeAnimation {
   std::string name;
   double duration_s = 0.0;  // seconds, from the stack's start to its stop
@@ -74,8 +74,8 @@ struct Take {
   std::vector<std::uint8_t> present;
   std::vector<Gap> gaps;           // every gap found, filled or not
   std::vector<std::string> notes;  // loader remarks a user should see (units assumed, ...)
-  // Every animation of a file that holds several (FBX stacks), in file order; empty for formats
-  // with one motion per file.
+  // Every animation of a file that can hold several (FBX stacks, glTF animations), in file
+  // order; empty for formats with one motion per file.
   std::vector<TakeAnimation> animations;
 
   double duration_s() const { return frame_count > 1 ? (frame_count - 1) / fps : 0.0; }
