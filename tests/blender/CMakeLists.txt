@@ -28,6 +28,35 @@ if(LABANSEG_BUILD_EDITOR)
   endif()
   set_tests_properties(blender_bvh_fk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+# FBX written by Blender read back by labanseg (fbx_roundtrip_check.py): a CMU take that labanseg
+# writes as BVH (write_take_bvh) and a Bandai-Namco BVH, each imported by Blender and exported as
+# binary FBX (metre Y-up and centimetre Z-up); world positions, frames, rate and `labanseg
+# segment` must agree with the BVH. Registered always; without blender it is skipped visibly.
+if(LABANSEG_BUILD_EDITOR)
+  add_executable(write_take_bvh ${PROJECT_SOURCE_DIR}/tests/tools/write_take_bvh.cpp)
+  target_link_libraries(write_take_bvh PRIVATE labanseg::authoring)
+  labanseg_warnings(write_take_bvh)
+  set(fbx_out ${CMAKE_CURRENT_BINARY_DIR}/fbx_roundtrip)
+  if(LABANSEG_BLENDER)
+    add_test(NAME blender_fbx_cmu_bvh
+             COMMAND sh -c "mkdir -p '${fbx_out}' && if [ -f '${LABANSEG_SHARED_DATA}/cmu86/86_01.amc' ]; then '$<TARGET_FILE:write_take_bvh>' '${LABANSEG_SHARED_DATA}/cmu86/86_01.amc' '${fbx_out}/cmu86_01.bvh'; else echo 'SKIPPED (no shared data): cmu86/86_01.amc'; fi")
+    set_tests_properties(blender_fbx_cmu_bvh PROPERTIES FIXTURES_SETUP fbx_cmu_bvh)
+    add_test(NAME blender_fbx_roundtrip
+             COMMAND ${LABANSEG_BLENDER} -b --factory-startup --python-exit-code 1
+                     --python ${CMAKE_CURRENT_SOURCE_DIR}/fbx_roundtrip_check.py
+                     -- --dump $<TARGET_FILE:dump_world_positions> --labanseg $<TARGET_FILE:labanseg>
+                     --out ${fbx_out}
+                     cmu86_01=1:${fbx_out}/cmu86_01.bvh
+                     bandai_bow=0.01:${LABANSEG_SHARED_DATA}/bandai1/dataset-1_bow_normal_001.bvh
+                     bandai_walk=0.01:${LABANSEG_SHARED_DATA}/bandai1/dataset-1_walk_happy_001.bvh)
+    set_tests_properties(blender_fbx_roundtrip PROPERTIES FIXTURES_REQUIRED fbx_cmu_bvh
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME blender_fbx_roundtrip
+             COMMAND sh -c "echo 'SKIPPED blender_fbx_roundtrip: blender was not found when cmake ran (Debian: blender); FBX exports of a tool nobody here wrote are not checked'; exit 77")
+  endif()
+  set_tests_properties(blender_fbx_roundtrip PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
 if(NOT LABANSEG_BLENDER OR NOT LABANSEG_BUILD_EDITOR)
   message(STATUS "blender not found: the Blender glTF import check is not registered")
   return()

@@ -19,28 +19,18 @@
 # tails and are left out. Frames: the first, the last and five between (Blender frame 1 is the
 # file's first row).
 #
-# Compatibility shim: Debian's Blender 3.4 BVH importer opens the file with mode "rU", which
-# Python 3.11 removed; `open` is wrapped to drop the "U" (no behaviour change).
-import builtins
+# Compatibility shims (Blender 3.4 on Python 3.11): blender_compat.py.
 import json
 import os
 import subprocess
 import sys
 
-import bpy
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_compat  # noqa: E402,F401  (installs the shims)
+
+import bpy  # noqa: E402
 
 TOLERANCE_MM = 0.01  # in metres after scaling: 1e-5 m
-
-_open = builtins.open
-
-
-def _open_without_u(file, mode="r", *args, **kwargs):
-    if isinstance(mode, str) and "U" in mode:
-        mode = mode.replace("U", "") or "r"
-    return _open(file, mode, *args, **kwargs)
-
-
-builtins.open = _open_without_u
 
 
 def fail(message):

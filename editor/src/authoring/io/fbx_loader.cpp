@@ -3,6 +3,7 @@
 // metres -> local transforms (local_from_world). fbx_loader.h states the contract.
 #include "labanseg/authoring/io/fbx_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -106,8 +107,16 @@ std::vector<int> choose_joints(const std::unordered_set<std::string>& links, con
 void to_take(const Eigen::Affine3d& world, const FbxConventions& c, Eigen::Vector3d& position,
              Eigen::Quaterniond& rotation) {
   position = c.metres_per_unit * (c.axes * world.translation());
-  Eigen::Matrix3d r, s;
-  world.computeRotationScaling(&r, &s);  // polar decomposition: exact for any scale without shear
+  // The rotation of T * R * S: R's columns are the linear part's columns divided by their
+  // lengths, exact for any scale without shear (1e-5 allows float32 files); a sheared transform (a non-uniform scale under a
+  // rotated child) or a mirroring one (a negative scale) takes the polar decomposition instead.
+  const Eigen::Matrix3d linear = world.linear();
+  Eigen::Matrix3d r = linear;
+  for (int k = 0; k < 3; ++k) r.col(k) /= std::max(r.col(k).norm(), 1e-300);
+  if (!((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-5) || r.determinant() < 0.0) {
+    Eigen::Matrix3d scaling;
+    world.computeRotationScaling(&r, &scaling);
+  }
   rotation = Eigen::Quaterniond(c.axes * r * c.axes.transpose()).normalized();
 }
 

@@ -85,15 +85,12 @@ Eigen::Quaterniond sample(const aiQuatKey* keys, unsigned n, double t) {
 // does not key taken from the node's rest transform.
 Eigen::Affine3d channel_local(const FbxNode& node, double t) {
   const aiNodeAnim& c = *node.channel;
-  Eigen::Matrix3d rest_rotation, rest_scaling;
-  node.rest.computeRotationScaling(&rest_rotation, &rest_scaling);
   const Eigen::Vector3d translation =
       c.mNumPositionKeys ? sample(c.mPositionKeys, c.mNumPositionKeys, t) : node.rest.translation();
   const Eigen::Quaterniond rotation =
       c.mNumRotationKeys ? sample(c.mRotationKeys, c.mNumRotationKeys, t) * node.post_fix
-                         : Eigen::Quaterniond(rest_rotation);
-  const Eigen::Vector3d scale =
-      c.mNumScalingKeys ? sample(c.mScalingKeys, c.mNumScalingKeys, t) : rest_scaling.diagonal();
+                         : node.rest_rotation;
+  const Eigen::Vector3d scale = c.mNumScalingKeys ? sample(c.mScalingKeys, c.mNumScalingKeys, t) : node.rest_scale;
   Eigen::Affine3d local = Eigen::Affine3d::Identity();
   local.translate(translation).rotate(rotation.normalized()).scale(scale);
   return local;
@@ -124,6 +121,10 @@ FbxNodeTree::FbxNodeTree(const aiScene& scene, const aiAnimation& stack, const s
     if (!n.rest.matrix().allFinite()) {
       throw InputError::in_file(path, "node '" + n.name + "' has a transform that is not finite");
     }
+    Eigen::Matrix3d rotation, scaling;
+    n.rest.computeRotationScaling(&rotation, &scaling);
+    n.rest_rotation = Eigen::Quaterniond(rotation).normalized();
+    n.rest_scale = scaling.diagonal();
     n.helper = n.name.find(kHelperMarker) != std::string::npos;
     n.is_null = is_null_node(*p.node);
     const int index = static_cast<int>(nodes_.size());

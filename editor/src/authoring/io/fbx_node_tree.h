@@ -31,6 +31,8 @@ struct FbxNode {
   std::string name;
   int parent = -1;                                          // index in FbxNodeTree::nodes(), -1 at the root
   Eigen::Affine3d rest = Eigen::Affine3d::Identity();       // static local transform, file units
+  Eigen::Quaterniond rest_rotation = Eigen::Quaterniond::Identity();  // rest = T * R * S, R part
+  Eigen::Vector3d rest_scale = Eigen::Vector3d::Ones();               // and S (its diagonal)
   bool helper = false;                                      // a "_$AssimpFbx$_" chain node
   int owner = -1;                                           // helper: the FBX node it belongs to
   bool is_null = false;                                     // FBX Null (an armature object, a locator)
