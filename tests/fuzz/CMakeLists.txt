@@ -10,5 +10,5 @@ foreach(source ${FUZZ_SOURCES})
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${name} PRIVATE labanseg::authoring)
+  target_link_libraries(${name} PRIVATE labanseg::io)  # every parser lives in the io concern
 endforeach()

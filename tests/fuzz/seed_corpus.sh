@@ -25,5 +25,7 @@ case "$fuzzer" in
     copy "$data"/hdm05/HDM_dg_06-03_03_120.c3d "$fixtures"/c3d/* ;;
   fuzz_gltf)
     copy "$fixtures"/gltf/* ;;
+  fuzz_fbx)
+    copy "$fixtures"/fbx/*.fbx ;;
   *) ;;
 esac
