@@ -27,6 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import blender_compat  # noqa: E402,F401  (installs the shims)
+from check_common import finish, present  # noqa: E402
 
 import bpy  # noqa: E402
 
@@ -105,17 +106,11 @@ def main():
         fail("usage: blender -b --python bvh_fk_check.py -- DUMP_TOOL FILE.bvh [...]")
     checked = 0
     for path in argv[1:]:
-        if not os.path.exists(path):
-            if os.environ.get("LABANSEG_REQUIRE_DATA") == "1":
-                fail(f"missing input {path} (LABANSEG_REQUIRE_DATA=1)")
-            print(f"bvh_fk_check: SKIPPED (missing): {path}")
+        if not present("bvh_fk_check", path, fail):
             continue
         check(argv[0], path)
         checked += 1
-    if checked == 0:
-        print("bvh_fk_check: SKIPPED: no input file exists")
-        sys.exit(77)
-    print(f"bvh_fk_check: {checked} file(s) agree with Blender's BVH importer")
+    finish("bvh_fk_check", checked, f"{checked} file(s) agree with Blender's BVH importer")
 
 
 main()

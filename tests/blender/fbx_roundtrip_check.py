@@ -25,6 +25,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import blender_compat  # noqa: E402,F401  (installs the shims)
+from check_common import finish, present  # noqa: E402
 
 import bpy  # noqa: E402
 
@@ -135,10 +136,7 @@ def main():
     for case in cases:
         name, rest = case.split("=", 1)
         scale, bvh = rest.split(":", 1)
-        if not os.path.exists(bvh):
-            if os.environ.get("LABANSEG_REQUIRE_DATA") == "1":
-                fail(f"missing input {bvh} (LABANSEG_REQUIRE_DATA=1)")
-            print(f"fbx_roundtrip_check: SKIPPED (missing): {bvh}")
+        if not present("fbx_roundtrip_check", bvh, fail):
             continue
         base = os.path.join(options["--out"], name)
         written = export_fbx(bvh, float(scale), base)
@@ -151,10 +149,7 @@ def main():
                 compare_segments(reference[m], segments(options["--labanseg"], fbx, m, f"{base}_{variant}.{m}.json"),
                                  f"{label} {m}")
         checked += 1
-    if checked == 0:
-        print("fbx_roundtrip_check: SKIPPED: no input file exists")
-        sys.exit(77)
-    print(f"fbx_roundtrip_check: {checked} take(s): Blender's FBX exports read as the BVH takes")
+    finish("fbx_roundtrip_check", checked, f"{checked} take(s): Blender's FBX exports read as the BVH takes")
 
 
 main()
