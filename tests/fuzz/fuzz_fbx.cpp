@@ -22,8 +22,8 @@ constexpr std::uint64_t kFuzzSamples = 200'000;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const labanseg::Take take = labanseg::parse_fbx(std::string(reinterpret_cast<const char*>(data), size),
-                                                    "fuzz.fbx", "", kFuzzSamples);
+    const labanseg::Take take = labanseg::parse_fbx(
+        std::string(reinterpret_cast<const char*>(data), size), "fuzz.fbx", "", kFuzzSamples);
     const labanseg::WorldTracks world = labanseg::forward_kinematics(take);  // <= kFuzzSamples
     if (world.position.size() != take.local.size()) __builtin_trap();
   } catch (const labanseg::InputError&) {

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     labanseg::Take take = labanseg::load_take(argv[1]);
     if (argc == 4) {
       const long frames = std::strtol(argv[3], nullptr, 10);
-      if (frames < 1) throw labanseg::InputError(std::string("FRAMES must be a positive count: ") + argv[3]);
+      if (frames < 1)
+        throw labanseg::InputError(std::string("FRAMES must be a positive count: ") + argv[3]);
       if (frames < take.frame_count) {
         take.frame_count = static_cast<int>(frames);
         take.local.resize(static_cast<std::size_t>(frames) * take.skeleton.joints.size());

@@ -69,7 +69,8 @@ int run_info(int argc, char** argv) {
     j["gaps"] = gaps;
     nlohmann::json animations = nlohmann::json::array();
     for (const TakeAnimation& a : take.animations) {
-      animations.push_back({{"name", a.name}, {"duration_s", a.duration_s}, {"selected", a.selected}});
+      animations.push_back(
+          {{"name", a.name}, {"duration_s", a.duration_s}, {"selected", a.selected}});
     }
     j["animations"] = animations;
     j["notes"] = take.notes;

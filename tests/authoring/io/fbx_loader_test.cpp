@@ -23,7 +23,9 @@ using namespace labanseg;
 
 namespace {
 
-std::string fixture(const std::string& name) { return test::source_path("tests/fixtures/fbx/" + name); }
+std::string fixture(const std::string& name) {
+  return test::source_path("tests/fixtures/fbx/" + name);
+}
 
 // The message of the InputError `load` throws ("" when it throws none).
 template <class Load>
@@ -43,10 +45,12 @@ double max_error(const Take& take, const nlohmann::json& frames) {
   REQUIRE(static_cast<int>(frames.size()) == take.frame_count);
   double worst = 0.0;
   for (int f = 0; f < take.frame_count; ++f) {
-    for (auto it = frames[static_cast<std::size_t>(f)].begin(); it != frames[static_cast<std::size_t>(f)].end(); ++it) {
+    for (auto it = frames[static_cast<std::size_t>(f)].begin();
+         it != frames[static_cast<std::size_t>(f)].end(); ++it) {
       const int j = take.skeleton.find(it.key());
       if (j < 0) continue;
-      const Eigen::Vector3d expected(it.value()[0].get<double>(), it.value()[1].get<double>(), it.value()[2].get<double>());
+      const Eigen::Vector3d expected(it.value()[0].get<double>(), it.value()[1].get<double>(),
+                                     it.value()[2].get<double>());
       worst = std::max(worst, (world.position_at(f, j) - expected).norm());
     }
   }
@@ -60,15 +64,19 @@ nlohmann::json expected() {
 
 }  // namespace
 
-TEST_CASE("fbx: an ASCII rig with pre/post-rotations, a pivot and an offset follows FBX's transform chain") {
+TEST_CASE(
+    "fbx: an ASCII rig with pre/post-rotations, a pivot and an offset follows FBX's transform "
+    "chain") {
   const Take take = load_take(fixture("rig_two_stacks_yup_cm.fbx"));
   CHECK(take.format == TakeFormat::kFbx);
   CHECK(take.fps == doctest::Approx(30.0));
   CHECK(take.frame_count == 11);
   // LimbNodes only: the mesh node "Body" and the animated Null "Locator" are left out.
   REQUIRE(take.skeleton.joint_count() == 5);
-  for (const char* name : {"Hips", "Spine", "Head", "Arm", "Hand"}) CHECK(take.skeleton.find(name) >= 0);
-  CHECK(take.skeleton.joints[static_cast<std::size_t>(take.skeleton.find("Hand"))].parent == take.skeleton.find("Arm"));
+  for (const char* name : {"Hips", "Spine", "Head", "Arm", "Hand"})
+    CHECK(take.skeleton.find(name) >= 0);
+  CHECK(take.skeleton.joints[static_cast<std::size_t>(take.skeleton.find("Hand"))].parent ==
+        take.skeleton.find("Arm"));
   CHECK(max_error(take, expected()["Wave"]) < 1e-6);
   // Both stacks listed with their lengths; the first is read.
   REQUIRE(take.animations.size() == 2);
@@ -89,11 +97,12 @@ TEST_CASE("fbx: --take chooses a stack; an unknown name lists the stacks with th
   CHECK(idle.animations[1].selected);
   CHECK(max_error(idle, expected()["Idle"]) < 1e-6);
   const std::string what = error_of([] { load_fbx(fixture("rig_two_stacks_yup_cm.fbx"), "Run"); });
-  CHECK(what.find("rig_two_stacks_yup_cm.fbx: no animation stack named 'Run'; the file has: 'Wave' (0.33 s), 'Idle' (0.67 s)") !=
-        std::string::npos);
+  CHECK(what.find("rig_two_stacks_yup_cm.fbx: no animation stack named 'Run'; the file has: 'Wave' "
+                  "(0.33 s), 'Idle' (0.67 s)") != std::string::npos);
 }
 
-TEST_CASE("fbx: a metre Z-up file and a centimetre Y-up file of one motion give the same positions") {
+TEST_CASE(
+    "fbx: a metre Z-up file and a centimetre Y-up file of one motion give the same positions") {
   const Take yup_cm = load_fbx(fixture("rig_two_stacks_yup_cm.fbx"));
   const Take zup_m = load_fbx(fixture("rig_wave_zup_m.fbx"));
   REQUIRE(zup_m.frame_count == yup_cm.frame_count);
@@ -102,7 +111,9 @@ TEST_CASE("fbx: a metre Z-up file and a centimetre Y-up file of one motion give 
   CHECK(zup_m.skeleton.joint_count() == yup_cm.skeleton.joint_count());
 }
 
-TEST_CASE("fbx: a binary file written by Blender's exporter (centimetres, Z up) loads with Blender's bone heads") {
+TEST_CASE(
+    "fbx: a binary file written by Blender's exporter (centimetres, Z up) loads with Blender's "
+    "bone heads") {
   const Take take = load_take(fixture("blender_arm_binary.fbx"));
   CHECK(take.fps == doctest::Approx(24.0));
   REQUIRE(take.frame_count == 6);
@@ -113,9 +124,12 @@ TEST_CASE("fbx: a binary file written by Blender's exporter (centimetres, Z up) 
     const char* bone;
     double x, y, z;  // metres, Y up, as make_blender_fixture.py printed them from Blender
   };
-  const Head heads[] = {{0, "Root", 0, 1, 0},          {0, "UpperArm", 0.2, 1.4, 0},
-                        {0, "ForeArm", 0.5, 1.4, 0},   {5, "Root", 0.08, 0.96, 0.044721},
-                        {5, "UpperArm", 0.28, 1.36, 0.044721}, {5, "ForeArm", 0.43, 1.36, -0.215086}};
+  const Head heads[] = {{0, "Root", 0, 1, 0},
+                        {0, "UpperArm", 0.2, 1.4, 0},
+                        {0, "ForeArm", 0.5, 1.4, 0},
+                        {5, "Root", 0.08, 0.96, 0.044721},
+                        {5, "UpperArm", 0.28, 1.36, 0.044721},
+                        {5, "ForeArm", 0.43, 1.36, -0.215086}};
   for (const Head& h : heads) {
     const int j = take.skeleton.find(h.bone);
     REQUIRE(j >= 0);
@@ -135,16 +149,17 @@ TEST_CASE("fbx: Mixamo and Unreal mannequin names map to roles") {
     }
     return take_roles(take);
   };
-  const RoleMap mixamo = roles_of({"mixamorig:Hips", "mixamorig:Spine2", "mixamorig:Neck", "mixamorig:Head",
-                                   "mixamorig:LeftArm", "mixamorig:LeftForeArm", "mixamorig:LeftHand",
-                                   "mixamorig:RightArm", "mixamorig:RightForeArm", "mixamorig:RightHand",
-                                   "mixamorig:LeftUpLeg", "mixamorig:LeftLeg", "mixamorig:LeftFoot",
-                                   "mixamorig:RightUpLeg", "mixamorig:RightLeg", "mixamorig:RightFoot"});
+  const RoleMap mixamo = roles_of(
+      {"mixamorig:Hips", "mixamorig:Spine2", "mixamorig:Neck", "mixamorig:Head",
+       "mixamorig:LeftArm", "mixamorig:LeftForeArm", "mixamorig:LeftHand", "mixamorig:RightArm",
+       "mixamorig:RightForeArm", "mixamorig:RightHand", "mixamorig:LeftUpLeg", "mixamorig:LeftLeg",
+       "mixamorig:LeftFoot", "mixamorig:RightUpLeg", "mixamorig:RightLeg", "mixamorig:RightFoot"});
   CHECK(mixamo.has_required());
   CHECK(mixamo.has_legs());
-  const RoleMap unreal = roles_of({"pelvis", "spine_03", "neck_01", "head", "clavicle_l", "upperarm_l", "lowerarm_l",
-                                   "hand_l", "clavicle_r", "upperarm_r", "lowerarm_r", "hand_r", "thigh_l", "calf_l",
-                                   "foot_l", "thigh_r", "calf_r", "foot_r"});
+  const RoleMap unreal =
+      roles_of({"pelvis", "spine_03", "neck_01", "head", "clavicle_l", "upperarm_l", "lowerarm_l",
+                "hand_l", "clavicle_r", "upperarm_r", "lowerarm_r", "hand_r", "thigh_l", "calf_l",
+                "foot_l", "thigh_r", "calf_r", "foot_r"});
   CHECK(unreal.has_required());
   CHECK(unreal.has_legs());
 }
@@ -207,5 +222,6 @@ TEST_CASE("fbx: take_extensions lists .fbx and load_take's error names every ext
   CHECK(is_take_extension("walk.fbx"));
   CHECK_FALSE(is_take_extension("walk.asf"));
   const std::string what = error_of([] { load_take("walk.obj"); });
-  CHECK(what == "walk.obj: unknown take format '.obj' (expected .bvh, .amc, .c3d, .gltf, .glb, .fbx)");
+  CHECK(what ==
+        "walk.obj: unknown take format '.obj' (expected .bvh, .amc, .c3d, .gltf, .glb, .fbx)");
 }

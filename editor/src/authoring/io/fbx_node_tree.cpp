@@ -20,12 +20,17 @@ constexpr std::string_view kHelperMarker = "_$AssimpFbx$_";
 
 Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;
-  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return Eigen::Affine3d(e);
 }
 
-Eigen::Vector3d to_eigen(const aiVector3D& v) { return {v.x, v.y, v.z}; }
-Eigen::Quaterniond to_eigen(const aiQuaternion& q) { return Eigen::Quaterniond(q.w, q.x, q.y, q.z); }
+Eigen::Vector3d to_eigen(const aiVector3D& v) {
+  return {v.x, v.y, v.z};
+}
+Eigen::Quaterniond to_eigen(const aiQuaternion& q) {
+  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+}
 
 bool is_null_node(const aiNode& node) {
   bool null = false;
@@ -38,14 +43,18 @@ void check_keys(const Key* keys, unsigned n, const std::string& what, const std:
   if (n > 0 && keys == nullptr) throw InputError::in_file(path, what + " has keys without data");
   for (unsigned k = 0; k < n; ++k) {
     if (!std::isfinite(keys[k].mTime) || (k > 0 && keys[k].mTime < keys[k - 1].mTime)) {
-      throw InputError::in_file(path, what + ": key " + std::to_string(k) +
-                                          " has a time out of order or not finite");
+      throw InputError::in_file(
+          path, what + ": key " + std::to_string(k) + " has a time out of order or not finite");
     }
   }
 }
 
-bool finite(const aiVector3D& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(const aiQuaternion& q) { return finite(aiVector3D(q.x, q.y, q.z)) && std::isfinite(q.w); }
+bool finite(const aiVector3D& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+bool finite(const aiQuaternion& q) {
+  return finite(aiVector3D(q.x, q.y, q.z)) && std::isfinite(q.w);
+}
 
 // The key interval holding `t` (clamped to the ends): keys k and k1, weight u of k1.
 template <class Key>
@@ -57,7 +66,8 @@ void bracket(const Key* keys, unsigned n, double t, unsigned& k, unsigned& k1, d
     k = k1 = n - 1;
     return;
   }
-  const Key* next = std::upper_bound(keys, keys + n, t, [](double v, const Key& key) { return v < key.mTime; });
+  const Key* next =
+      std::upper_bound(keys, keys + n, t, [](double v, const Key& key) { return v < key.mTime; });
   k1 = static_cast<unsigned>(next - keys);
   k = k1 - 1;
   const double dt = keys[k1].mTime - keys[k].mTime;
@@ -90,7 +100,8 @@ Eigen::Affine3d channel_local(const FbxNode& node, double t) {
   const Eigen::Quaterniond rotation =
       c.mNumRotationKeys ? sample(c.mRotationKeys, c.mNumRotationKeys, t) * node.post_fix
                          : node.rest_rotation;
-  const Eigen::Vector3d scale = c.mNumScalingKeys ? sample(c.mScalingKeys, c.mNumScalingKeys, t) : node.rest_scale;
+  const Eigen::Vector3d scale =
+      c.mNumScalingKeys ? sample(c.mScalingKeys, c.mNumScalingKeys, t) : node.rest_scale;
   Eigen::Affine3d local = Eigen::Affine3d::Identity();
   local.translate(translation).rotate(rotation.normalized()).scale(scale);
   return local;
@@ -111,8 +122,9 @@ FbxNodeTree::FbxNodeTree(const aiScene& scene, const aiAnimation& stack, const s
     pending.pop_back();
     if (p.node == nullptr) continue;
     if (nodes_.size() >= kMaxNodes || p.depth > kMaxDepth) {
-      throw InputError::in_file(path, "the node hierarchy has more than " + std::to_string(kMaxNodes) +
-                                          " nodes or is deeper than " + std::to_string(kMaxDepth));
+      throw InputError::in_file(path, "the node hierarchy has more than " +
+                                          std::to_string(kMaxNodes) + " nodes or is deeper than " +
+                                          std::to_string(kMaxDepth));
     }
     FbxNode n;
     n.name = p.node->mName.C_Str();
@@ -130,7 +142,8 @@ FbxNodeTree::FbxNodeTree(const aiScene& scene, const aiAnimation& stack, const s
     const int index = static_cast<int>(nodes_.size());
     nodes_.push_back(std::move(n));
     if (p.node->mNumChildren > 0 && p.node->mChildren == nullptr) continue;
-    for (unsigned c = p.node->mNumChildren; c-- > 0;) pending.push_back({p.node->mChildren[c], index, p.depth + 1});
+    for (unsigned c = p.node->mNumChildren; c-- > 0;)
+      pending.push_back({p.node->mChildren[c], index, p.depth + 1});
   }
 
   // Helpers belong to the FBX node their chain ends in: the first non-helper below them whose
@@ -138,7 +151,8 @@ FbxNodeTree::FbxNodeTree(const aiScene& scene, const aiAnimation& stack, const s
   for (int i = count() - 1; i >= 0; --i) {
     FbxNode& n = nodes_[static_cast<std::size_t>(i)];
     if (n.helper) continue;
-    for (int p = n.parent; p >= 0 && nodes_[static_cast<std::size_t>(p)].helper; p = nodes_[static_cast<std::size_t>(p)].parent) {
+    for (int p = n.parent; p >= 0 && nodes_[static_cast<std::size_t>(p)].helper;
+         p = nodes_[static_cast<std::size_t>(p)].parent) {
       FbxNode& h = nodes_[static_cast<std::size_t>(p)];
       if (h.name.compare(0, h.name.find(kHelperMarker), n.name) != 0) break;
       h.owner = i;
@@ -148,7 +162,8 @@ FbxNodeTree::FbxNodeTree(const aiScene& scene, const aiAnimation& stack, const s
   // Channels, by node name (Assimp names a channel after the node, or helper, it moves).
   std::unordered_map<std::string, int> by_name;
   for (int i = 0; i < count(); ++i) by_name.emplace(nodes_[static_cast<std::size_t>(i)].name, i);
-  if (stack.mNumChannels > 0 && stack.mChannels == nullptr) throw InputError::in_file(path, "animation stack has no channel data");
+  if (stack.mNumChannels > 0 && stack.mChannels == nullptr)
+    throw InputError::in_file(path, "animation stack has no channel data");
   for (unsigned c = 0; c < stack.mNumChannels; ++c) {
     const aiNodeAnim* channel = stack.mChannels[c];
     if (channel == nullptr) continue;
@@ -163,23 +178,16 @@ FbxNodeTree::FbxNodeTree(const aiScene& scene, const aiAnimation& stack, const s
     check_keys(channel->mRotationKeys, channel->mNumRotationKeys, what, path);
     check_keys(channel->mScalingKeys, channel->mNumScalingKeys, what, path);
     for (unsigned k = 0; k < channel->mNumPositionKeys; ++k)
-      if (!finite(channel->mPositionKeys[k].mValue)) throw InputError::in_file(path, what + ": a translation is not finite");
+      if (!finite(channel->mPositionKeys[k].mValue))
+        throw InputError::in_file(path, what + ": a translation is not finite");
     for (unsigned k = 0; k < channel->mNumRotationKeys; ++k)
-      if (!finite(channel->mRotationKeys[k].mValue)) throw InputError::in_file(path, what + ": a rotation is not finite");
+      if (!finite(channel->mRotationKeys[k].mValue))
+        throw InputError::in_file(path, what + ": a rotation is not finite");
     for (unsigned k = 0; k < channel->mNumScalingKeys; ++k)
-      if (!finite(channel->mScalingKeys[k].mValue)) throw InputError::in_file(path, what + ": a scaling is not finite");
+      if (!finite(channel->mScalingKeys[k].mValue))
+        throw InputError::in_file(path, what + ": a scaling is not finite");
     FbxNode& n = nodes_[static_cast<std::size_t>(found->second)];
     n.channel = channel;
-    const auto extend = [&](double first, double last) {
-      first_key_ = last_key_ < first_key_ ? first : std::min(first_key_, first);
-      last_key_ = std::max(last_key_, last);
-    };
-    if (const unsigned k = channel->mNumPositionKeys)
-      extend(channel->mPositionKeys[0].mTime, channel->mPositionKeys[k - 1].mTime);
-    if (const unsigned k = channel->mNumRotationKeys)
-      extend(channel->mRotationKeys[0].mTime, channel->mRotationKeys[k - 1].mTime);
-    if (const unsigned k = channel->mNumScalingKeys)
-      extend(channel->mScalingKeys[0].mTime, channel->mScalingKeys[k - 1].mTime);
   }
 
   // Which nodes move, and the baked-channel cases of the header comment.

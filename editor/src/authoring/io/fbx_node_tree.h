@@ -29,16 +29,16 @@ namespace labanseg {
 
 struct FbxNode {
   std::string name;
-  int parent = -1;                                          // index in FbxNodeTree::nodes(), -1 at the root
-  Eigen::Affine3d rest = Eigen::Affine3d::Identity();       // static local transform, file units
+  int parent = -1;  // index in FbxNodeTree::nodes(), -1 at the root
+  Eigen::Affine3d rest = Eigen::Affine3d::Identity();  // static local transform, file units
   Eigen::Quaterniond rest_rotation = Eigen::Quaterniond::Identity();  // rest = T * R * S, R part
   Eigen::Vector3d rest_scale = Eigen::Vector3d::Ones();               // and S (its diagonal)
-  bool helper = false;                                      // a "_$AssimpFbx$_" chain node
-  int owner = -1;                                           // helper: the FBX node it belongs to
-  bool is_null = false;                                     // FBX Null (an armature object, a locator)
-  const aiNodeAnim* channel = nullptr;                      // this stack's curves on this node
-  bool keyed = false;                                       // moved by the stack (itself or a helper)
-  bool folded = false;                                      // helper of a node with a baked channel
+  bool helper = false;                  // a "_$AssimpFbx$_" chain node
+  int owner = -1;                       // helper: the FBX node it belongs to
+  bool is_null = false;                 // FBX Null (an armature object, a locator)
+  const aiNodeAnim* channel = nullptr;  // this stack's curves on this node
+  bool keyed = false;                   // moved by the stack (itself or a helper)
+  bool folded = false;                  // helper of a node with a baked channel
   Eigen::Quaterniond post_fix = Eigen::Quaterniond::Identity();  // see the header comment
 };
 
@@ -51,9 +51,6 @@ class FbxNodeTree {
 
   const std::vector<FbxNode>& nodes() const { return nodes_; }
   int count() const { return static_cast<int>(nodes_.size()); }
-  // Key times of the bound channels, in the stack's ticks; first > last when none is keyed.
-  double first_key() const { return first_key_; }
-  double last_key() const { return last_key_; }
   int unbound_channels() const { return unbound_; }  // channels naming no node (left out)
 
   // World transform of every node (file units and axes) at `ticks` (the stack's time units);
@@ -62,7 +59,6 @@ class FbxNodeTree {
 
  private:
   std::vector<FbxNode> nodes_;
-  double first_key_ = 0.0, last_key_ = -1.0;
   int unbound_ = 0;
 };
 

@@ -7,10 +7,9 @@
 #include <cstring>
 #include <exception>
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
-#include <assimp/metadata.h>
-#include <assimp/scene.h>
+#include <assimp/scene.h>  // with metadata.h, which does not compile on its own
+#include <assimp/Importer.hpp>
 
 #include "labanseg/authoring/io/input_error.h"
 
@@ -22,7 +21,9 @@ constexpr std::size_t kBinaryHeaderBytes = 27;
 constexpr int kFirstVersion = 7000, kLastVersion = 7999;  // FBX 7.x: 2011 .. 2020
 constexpr std::size_t kAsciiProbeBytes = 1 << 16;         // where FBXHeaderExtension must appear
 
-bool version_supported(int version) { return version >= kFirstVersion && version <= kLastVersion; }
+bool version_supported(int version) {
+  return version >= kFirstVersion && version <= kLastVersion;
+}
 
 std::string version_text(int version) {
   char text[32];
@@ -56,11 +57,16 @@ double metadata_number(const aiScene& scene, const char* key, double fallback) {
     if (std::strcmp(m.mKeys[i].C_Str(), key) != 0 || m.mValues[i].mData == nullptr) continue;
     const void* data = m.mValues[i].mData;
     switch (m.mValues[i].mType) {
-      case AI_INT32: return *static_cast<const std::int32_t*>(data);
-      case AI_UINT64: return static_cast<double>(*static_cast<const std::uint64_t*>(data));
-      case AI_FLOAT: return *static_cast<const float*>(data);
-      case AI_DOUBLE: return *static_cast<const double*>(data);
-      default: return fallback;
+      case AI_INT32:
+        return *static_cast<const std::int32_t*>(data);
+      case AI_UINT64:
+        return static_cast<double>(*static_cast<const std::uint64_t*>(data));
+      case AI_FLOAT:
+        return *static_cast<const float*>(data);
+      case AI_DOUBLE:
+        return *static_cast<const double*>(data);
+      default:
+        return fallback;
     }
   }
   return fallback;
@@ -74,8 +80,9 @@ FbxConventions read_conventions(const aiScene& scene, const std::string& path) {
   FbxConventions c;
   const double unit_cm = metadata_number(scene, "UnitScaleFactor", 1.0);
   if (!std::isfinite(unit_cm) || !(unit_cm > 1e-6) || !(unit_cm < 1e8)) {
-    throw InputError::in_file(path, "GlobalSettings UnitScaleFactor " + std::to_string(unit_cm) +
-                                        " is not a length (expected centimetres per unit, e.g. 1 or 100)");
+    throw InputError::in_file(
+        path, "GlobalSettings UnitScaleFactor " + std::to_string(unit_cm) +
+                  " is not a length (expected centimetres per unit, e.g. 1 or 100)");
   }
   c.metres_per_unit = unit_cm / 100.0;
   const char* names[3] = {"CoordAxis", "UpAxis", "FrontAxis"};
@@ -107,8 +114,9 @@ FbxConventions read_conventions(const aiScene& scene, const std::string& path) {
 
 // GlobalSettings TimeMode as frames per second (the FBX SDK's EMode), 0 for "default".
 double stated_rate(const aiScene& scene) {
-  static const double kRates[] = {0,  120, 100, 60, 50, 48,   30,  30,     29.97002617, 29.97002617,
-                                  25, 24,  1000, 23.976, -1, 96, 72, 59.94, 119.88};
+  static const double kRates[] = {0,  120,         100,         60,    50,    48,   30,
+                                  30, 29.97002617, 29.97002617, 25,    24,    1000, 23.976,
+                                  -1, 96,          72,          59.94, 119.88};
   const double mode = metadata_number(scene, "FrameRate", 0.0);
   const int m = static_cast<int>(mode);
   if (!(mode == m) || m < 0 || m >= static_cast<int>(sizeof kRates / sizeof kRates[0])) return 0.0;
@@ -137,14 +145,16 @@ FbxScene::FbxScene(const std::string& bytes, const std::string& path)
     for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(bytes[23 + i]);
     version_ = static_cast<int>(std::min<std::uint32_t>(v, 1u << 30));
     if (!version_supported(version_)) {
-      throw InputError::at_byte(path, 23, "FBX binary version " + std::to_string(v) +
-                                              " is not supported (this reader takes FBX 7.x)");
+      throw InputError::at_byte(path, 23,
+                                "FBX binary version " + std::to_string(v) +
+                                    " is not supported (this reader takes FBX 7.x)");
     }
   } else {
     const std::string_view head(bytes.data(), std::min(bytes.size(), kAsciiProbeBytes));
     if (head.find("FBXHeaderExtension") == std::string_view::npos) {
-      throw InputError::in_file(path, "not an FBX file (no binary FBX header and no FBX ASCII "
-                                      "FBXHeaderExtension in its first 64 KB)");
+      throw InputError::in_file(path,
+                                "not an FBX file (no binary FBX header and no FBX ASCII "
+                                "FBXHeaderExtension in its first 64 KB)");
     }
     if (std::memchr(bytes.data(), '\0', bytes.size()) != nullptr) {
       throw InputError::in_file(path, "FBX ASCII file holds a NUL byte (corrupt or truncated)");
@@ -176,7 +186,8 @@ FbxScene::FbxScene(const std::string& bytes, const std::string& path)
     std::replace(message.begin(), message.end(), '\r', ' ');
     while (!message.empty() && message.back() == ' ') message.pop_back();
     if (message.empty()) message = "Assimp could not read the file";
-    throw InputError::in_file(path, "FBX " + std::string(binary_ ? "binary" : "ASCII") + ": " + message);
+    throw InputError::in_file(path,
+                              "FBX " + std::string(binary_ ? "binary" : "ASCII") + ": " + message);
   }
   if (scene_->mRootNode == nullptr) throw InputError::in_file(path, "FBX file has no node tree");
   conventions_ = read_conventions(*scene_, path);

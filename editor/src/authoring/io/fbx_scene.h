@@ -32,10 +32,10 @@ constexpr std::size_t kFbxMaxBytes = std::size_t(512) << 20;  // 512 MiB
 // The file's coordinate conventions, mapped onto the take's (take.h: Y up, right-handed,
 // metres). A point p in file units and axes is metres_per_unit * axes * p in the take.
 struct FbxConventions {
-  double metres_per_unit = 0.01;             // UnitScaleFactor (centimetres per unit) / 100
+  double metres_per_unit = 0.01;  // UnitScaleFactor (centimetres per unit) / 100
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // rows: the file's coord, up, front axes
-  bool mirrored = false;                     // the file's axis system is left-handed (det -1)
-  std::string description;                   // "Z up, centimetres", for the take's notes
+  bool mirrored = false;    // the file's axis system is left-handed (det -1)
+  std::string description;  // "Z up, centimetres", for the take's notes
 };
 
 class FbxScene {

@@ -554,11 +554,13 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
   // requires them on animation inputs; an animation without them lists 0 s).
   for (std::size_t a = 0; a < model.animations.size(); ++a) {
     TakeAnimation entry;
-    entry.name = model.animations[a].name.empty() ? "#" + std::to_string(a) : model.animations[a].name;
+    entry.name =
+        model.animations[a].name.empty() ? "#" + std::to_string(a) : model.animations[a].name;
     entry.selected = a == which;
     double first = INFINITY, last = -INFINITY;
     for (const tinygltf::AnimationSampler& sampler : model.animations[a].samplers) {
-      if (sampler.input < 0 || static_cast<std::size_t>(sampler.input) >= model.accessors.size()) continue;
+      if (sampler.input < 0 || static_cast<std::size_t>(sampler.input) >= model.accessors.size())
+        continue;
       const tinygltf::Accessor& input = model.accessors[static_cast<std::size_t>(sampler.input)];
       if (input.minValues.size() == 1 && input.maxValues.size() == 1) {
         first = std::min(first, input.minValues[0]);

@@ -48,7 +48,8 @@ std::string find_asf_for(const std::string& amc_path) {
 }  // namespace
 
 const std::vector<std::string>& take_extensions() {
-  static const std::vector<std::string> extensions = {".bvh", ".amc", ".c3d", ".gltf", ".glb", ".fbx"};
+  static const std::vector<std::string> extensions = {".bvh",  ".amc", ".c3d",
+                                                      ".gltf", ".glb", ".fbx"};
   return extensions;
 }
 
