@@ -19,28 +19,19 @@
 # tails and are left out. Frames: the first, the last and five between (Blender frame 1 is the
 # file's first row).
 #
-# Compatibility shim: Debian's Blender 3.4 BVH importer opens the file with mode "rU", which
-# Python 3.11 removed; `open` is wrapped to drop the "U" (no behaviour change).
-import builtins
+# Compatibility shims (Blender 3.4 on Python 3.11): blender_compat.py.
 import json
 import os
 import subprocess
 import sys
 
-import bpy
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_compat  # noqa: E402,F401  (installs the shims)
+from check_common import finish, present  # noqa: E402
+
+import bpy  # noqa: E402
 
 TOLERANCE_MM = 0.01  # in metres after scaling: 1e-5 m
-
-_open = builtins.open
-
-
-def _open_without_u(file, mode="r", *args, **kwargs):
-    if isinstance(mode, str) and "U" in mode:
-        mode = mode.replace("U", "") or "r"
-    return _open(file, mode, *args, **kwargs)
-
-
-builtins.open = _open_without_u
 
 
 def fail(message):
@@ -115,17 +106,11 @@ def main():
         fail("usage: blender -b --python bvh_fk_check.py -- DUMP_TOOL FILE.bvh [...]")
     checked = 0
     for path in argv[1:]:
-        if not os.path.exists(path):
-            if os.environ.get("LABANSEG_REQUIRE_DATA") == "1":
-                fail(f"missing input {path} (LABANSEG_REQUIRE_DATA=1)")
-            print(f"bvh_fk_check: SKIPPED (missing): {path}")
+        if not present("bvh_fk_check", path, fail):
             continue
         check(argv[0], path)
         checked += 1
-    if checked == 0:
-        print("bvh_fk_check: SKIPPED: no input file exists")
-        sys.exit(77)
-    print(f"bvh_fk_check: {checked} file(s) agree with Blender's BVH importer")
+    finish("bvh_fk_check", checked, f"{checked} file(s) agree with Blender's BVH importer")
 
 
 main()

@@ -514,6 +514,8 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
   // World transforms of the relevant nodes, then joint-relative locals.
   bool non_uniform = false;
   std::vector<Trs> world(static_cast<std::size_t>(node_count));
+  std::vector<Eigen::Vector3d> joint_position(jn);
+  std::vector<Eigen::Quaterniond> joint_rotation(jn);
   const auto evaluate = [&](const double* time, std::vector<LocalTransform>& out) {
     for (int n : relevant) {
       Trs local = rest[static_cast<std::size_t>(n)];
@@ -527,17 +529,10 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
     }
     for (std::size_t j = 0; j < jn; ++j) {
       const Trs& w = world[static_cast<std::size_t>(joints[j])];
-      const int pj = take.skeleton.joints[j].parent;
-      if (pj < 0) {
-        out[j].translation = w.t;
-        out[j].rotation = w.r;
-      } else {
-        const Trs& pw = world[static_cast<std::size_t>(joints[static_cast<std::size_t>(pj)])];
-        const Eigen::Quaterniond inv = pw.r.conjugate();
-        out[j].translation = inv * (w.t - pw.t);
-        out[j].rotation = (inv * w.r).normalized();
-      }
+      joint_position[j] = w.t;
+      joint_rotation[j] = w.r;
     }
+    local_from_world(take.skeleton, joint_position.data(), joint_rotation.data(), out.data());
   };
   std::vector<LocalTransform> pose(jn);
   evaluate(nullptr, pose);
@@ -555,6 +550,26 @@ Take parse_gltf(const std::string& bytes, const std::string& path, const std::st
 
   char span[96];
   std::snprintf(span, sizeof span, "keys %.4g..%.4g s resampled at %g fps", t0, t1, fps);
+  // Every animation with its length, from its samplers' input accessors' min/max (the spec
+  // requires them on animation inputs; an animation without them lists 0 s).
+  for (std::size_t a = 0; a < model.animations.size(); ++a) {
+    TakeAnimation entry;
+    entry.name =
+        model.animations[a].name.empty() ? "#" + std::to_string(a) : model.animations[a].name;
+    entry.selected = a == which;
+    double first = INFINITY, last = -INFINITY;
+    for (const tinygltf::AnimationSampler& sampler : model.animations[a].samplers) {
+      if (sampler.input < 0 || static_cast<std::size_t>(sampler.input) >= model.accessors.size())
+        continue;
+      const tinygltf::Accessor& input = model.accessors[static_cast<std::size_t>(sampler.input)];
+      if (input.minValues.size() == 1 && input.maxValues.size() == 1) {
+        first = std::min(first, input.minValues[0]);
+        last = std::max(last, input.maxValues[0]);
+      }
+    }
+    entry.duration_s = std::isfinite(last - first) && last > first ? last - first : 0.0;
+    take.animations.push_back(std::move(entry));
+  }
   take.notes.push_back("glTF: " + anim_label + " (" + std::to_string(which + 1) + " of " +
                        std::to_string(model.animations.size()) + "), " + std::to_string(jn) +
                        " joints from " + source + ", " + span);
