@@ -73,7 +73,7 @@ int run_batch(int argc, char** argv) {
   if (args.positional().empty()) throw UsageError{"expected at least one INPUT (take file, folder or manifest)"};
   if (!args.has("--out")) throw UsageError{"--out DIR is required"};
   const MethodChoice method = method_choice(args);
-  if (args.flag("--heatmaps") && !method_uses_effort_model(method.name)) {
+  if (args.flag("--heatmaps") && !method_needs_effort_model(method.name)) {
     throw UsageError{"--heatmaps draws the deviation of the lma methods"};
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -94,7 +94,7 @@ int run_batch(int argc, char** argv) {
   options.heatmaps = args.flag("--heatmaps");
   options.jobs = static_cast<int>(jobs);
   EffortModel model;
-  if (method_uses_effort_model(method.name)) {
+  if (method_needs_effort_model(method.name)) {
     const std::string model_path = effort_model_path(args.value("--model"));
     model = read_effort_model_file(model_path);
     options.request.effort_model = &model;

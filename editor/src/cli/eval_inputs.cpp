@@ -107,7 +107,7 @@ MethodContext method_context(const Args& args, const std::vector<std::string>& m
   if (threads < 1 || threads > 256) throw UsageError{"--threads is 1..256"};
   context.threads = static_cast<int>(threads);
   bool needs_model = args.has("--model");
-  for (const std::string& m : methods) needs_model = needs_model || m == "lma" || m == "lma-paper";
+  for (const std::string& m : methods) needs_model = needs_model || method_needs_effort_model(m);
   if (needs_model) {
     storage = read_effort_model_file(effort_model_path(args.value("--model")));
     context.effort_model = &storage;

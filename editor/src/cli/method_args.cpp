@@ -24,7 +24,7 @@ MethodChoice method_choice(const Args& args) {
   if (!method) throw UsageError{"unknown method '" + choice.name + "'"};
   choice.search = args.value("--search", "pruned");
   if (choice.search != "pruned" && choice.search != "dense") throw UsageError{"--search is pruned or dense"};
-  if (method_uses_effort_model(choice.name)) overrides["dense"] = choice.search == "dense" ? 1.0 : 0.0;
+  if (method_needs_effort_model(choice.name)) overrides["dense"] = choice.search == "dense" ? 1.0 : 0.0;
   else if (args.has("--search")) throw UsageError{"--search applies to the lma methods only"};
   const std::string arm = args.value("--arm", "both");
   if (arm != "both" && arm != "left" && arm != "right") throw UsageError{"--arm is left, right or both"};

@@ -45,7 +45,7 @@ int run_segment(int argc, char** argv) {
   const MethodChoice method = method_choice(args);
   const long long threads = args.integer("--threads", std::max(1u, std::thread::hardware_concurrency()));
   if (threads < 1 || threads > 256) throw UsageError{"--threads is 1..256"};
-  if (args.has("--heatmap") && !method_uses_effort_model(method.name)) {
+  if (args.has("--heatmap") && !method_needs_effort_model(method.name)) {
     throw UsageError{"--heatmap draws the deviation of the lma methods"};
   }
 
@@ -58,7 +58,7 @@ int run_segment(int argc, char** argv) {
   request.params = method.params;
   request.threads = static_cast<int>(threads);
   EffortModel model;
-  if (method_uses_effort_model(method.name)) {
+  if (method_needs_effort_model(method.name)) {
     model = read_effort_model_file(effort_model_path(args.value("--model")));
     request.effort_model = &model;
   }

@@ -42,12 +42,10 @@ class TakeCollector {
     if (ec || !fs::exists(status)) throw InputError(where + ": no such file or folder");
     if (fs::is_directory(status)) {
       add_folder(path, relative, where);
-    } else if (is_take_file(path.string())) {
+    } else if (is_take_extension(path.string())) {
       add_file(path, relative);
     } else {
-      std::string known;
-      for (const std::string& e : take_extensions()) known += (known.empty() ? "" : ", ") + e;
-      throw InputError(where + ": not a take file (" + known + ") or a folder");
+      throw InputError(where + ": not a take file (" + take_extensions_text() + ") or a folder");
     }
   }
 
@@ -84,7 +82,7 @@ class TakeCollector {
         if (it->is_directory()) it.disable_recursion_pending();
         continue;
       }
-      if (!it->is_regular_file() || !is_take_file(it->path().string())) continue;
+      if (!it->is_regular_file() || !is_take_extension(it->path().string())) continue;
       const std::string under = output_relative(it->path().lexically_relative(folder));
       add_file(it->path(), relative.empty() ? under : relative + "/" + under);
     }
@@ -120,8 +118,6 @@ class TakeCollector {
 
 }  // namespace
 
-bool is_take_file(const std::string& path) { return is_take_extension(path); }
-
 std::vector<BatchTake> collect_batch_takes(const std::vector<std::string>& inputs, std::vector<std::string>* notes) {
   TakeCollector collector(notes);
   for (const std::string& input : inputs) {
@@ -133,7 +129,7 @@ std::vector<BatchTake> collect_batch_takes(const std::vector<std::string>& input
       std::string name = (named.has_filename() ? named : named.parent_path()).filename().string();
       if (name == "." || name == "..") name = fs::weakly_canonical(path, ec).filename().string();
       collector.add(path, name, input);
-    } else if (fs::exists(path, ec) && !is_take_file(input)) {
+    } else if (fs::exists(path, ec) && !is_take_extension(input)) {
       collector.add_manifest(path);
     } else {
       collector.add(path, path.filename().string(), input);

@@ -25,7 +25,7 @@ BatchStamp stamp_for(const BatchTake& take, const BatchOptions& options) {
   stamp.program = options.program;
   stamp.method = options.request.method;
   stamp.parameters = options.request.params;
-  stamp.model = method_uses_effort_model(options.request.method) ? options.model_digest : "";
+  stamp.model = method_needs_effort_model(options.request.method) ? options.model_digest : "";
   stamp.roles = options.roles_digest;
   stamp.heatmap = options.heatmaps;
   stamp_take_file(take.path, stamp);

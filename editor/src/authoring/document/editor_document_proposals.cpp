@@ -15,10 +15,6 @@
 
 namespace labanseg {
 
-bool method_needs_effort_model(const std::string& method) {
-  return method == "lma" || method == "lma-paper";
-}
-
 namespace {
 
 bool cancelled(const std::atomic<bool>* cancel) {

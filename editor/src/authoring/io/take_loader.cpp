@@ -57,6 +57,12 @@ const std::vector<std::string>& take_extensions() {
   return extensions;
 }
 
+std::string take_extensions_text() {
+  std::string text;
+  for (const std::string& e : take_extensions()) text += (text.empty() ? "" : ", ") + e;
+  return text;
+}
+
 bool is_take_extension(const std::string& path) {
   const std::string ext = lower_extension(path);
   const std::vector<std::string>& known = take_extensions();
@@ -95,9 +101,7 @@ Take load_take(const std::string& path, const LoadOptions& options) {
   if (ext == ".c3d") return load_c3d(path);
   if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options.animation);
   if (ext == ".fbx") return load_fbx(path, options.animation);
-  std::string expected;
-  for (const std::string& e : take_extensions()) expected += (expected.empty() ? "" : ", ") + e;
-  throw InputError::in_file(path, "unknown take format '" + ext + "' (expected " + expected + ")");
+  throw InputError::in_file(path, "unknown take format '" + ext + "' (expected " + take_extensions_text() + ")");
 }
 
 }  // namespace labanseg

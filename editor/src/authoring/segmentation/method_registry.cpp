@@ -50,6 +50,8 @@ const SegmentationMethod* shared_method(const std::string& name) {
   return it->second.get();
 }
 
+bool method_needs_effort_model(const std::string& method) { return method == "lma" || method == "lma-paper"; }
+
 std::vector<std::string> method_names() {
   std::vector<std::string> names;
   for (const Entry& e : kMethods) names.emplace_back(e.name);

@@ -17,18 +17,16 @@ SegmentationInput method_input(const TakeSegmentationRequest& request, const Tak
   input.take = &result.take;
   input.tracks = &result.tracks;
   input.threads = request.threads;
-  if (method_uses_effort_model(request.method)) input.effort_model = request.effort_model;
+  if (method_needs_effort_model(request.method)) input.effort_model = request.effort_model;
   return input;
 }
 
 }  // namespace
 
-bool method_uses_effort_model(const std::string& method) { return method == "lma" || method == "lma-paper"; }
-
 TakeSegmentation segment_take(const TakeSegmentationRequest& request) {
   const std::unique_ptr<SegmentationMethod> method = make_method(request.method);
   if (!method) throw InputError("unknown method '" + request.method + "'");
-  if (method_uses_effort_model(request.method) && request.effort_model == nullptr) {
+  if (method_needs_effort_model(request.method) && request.effort_model == nullptr) {
     throw InputError("method " + request.method + " needs an Effort model");
   }
   TakeSegmentation result;
@@ -56,7 +54,7 @@ TakeSegmentation segment_take(const TakeSegmentationRequest& request) {
 
 void write_take_heatmap(const std::string& png_path, const TakeSegmentationRequest& request,
                         const TakeSegmentation& result, const std::string& truth_csv) {
-  if (!method_uses_effort_model(request.method)) {
+  if (!method_needs_effort_model(request.method)) {
     throw InputError::in_file(png_path, "a heatmap draws the deviation of the lma methods, not of " + request.method);
   }
   const SegmentationInput input = method_input(request, result);

@@ -15,12 +15,8 @@ struct BatchTake {
   std::uintmax_t bytes = 0;  // file size: the shard rule balances it
 };
 
-// True for the extensions load_take() reads as a take (take_extensions(): .bvh .amc .c3d .gltf
-// .glb .fbx, any case).
-// An .asf alone is a skeleton, not a take.
-bool is_take_file(const std::string& path);
-
-// Every take of `inputs`, sorted by `relative`, each once.
+// Every take of `inputs`, sorted by `relative`, each once. A take is a file whose extension
+// load_take() reads (is_take_extension(); an .asf alone is a skeleton, not a take).
 //  - a take file: relative = its file name;
 //  - a folder: every take file under it (recursively, symbolic links followed, hidden files and
 //    folders skipped), relative = the folder's own name / the path under it;

@@ -106,9 +106,6 @@ struct ProposalSet {
   const ProposalRow* row(const std::string& limb) const;
 };
 
-// True for the methods that need an Effort model ("lma", "lma-paper").
-bool method_needs_effort_model(const std::string& method);
-
 // Progress in [0, 1] and a short note ("right arm", "merging"); called on the worker thread.
 using ProgressFn = std::function<void(float fraction, const char* stage)>;
 

@@ -25,6 +25,8 @@ struct LoadOptions {
 // The extensions load_take reads as takes, lower case with the dot: .bvh .amc .c3d .gltf .glb
 // .fbx (file browsers and folder scans list these; .asf is the skeleton beside an .amc).
 const std::vector<std::string>& take_extensions();
+// take_extensions() for messages: ".bvh, .amc, .c3d, .gltf, .glb, .fbx".
+std::string take_extensions_text();
 // True when `path`'s extension, in any case, is one of take_extensions().
 bool is_take_extension(const std::string& path);
 

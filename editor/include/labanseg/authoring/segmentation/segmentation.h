@@ -90,6 +90,8 @@ MethodParams resolve_params(const SegmentationMethod& method, const MethodParams
 // Returns nullptr for an unknown name.
 std::unique_ptr<SegmentationMethod> make_method(const std::string& name);
 std::vector<std::string> method_names();
+// True for the methods that need an Effort model and draw a heatmap ("lma", "lma-paper").
+bool method_needs_effort_model(const std::string& method);
 
 // One process-lifetime instance of the method `name` (nullptr for an unknown name), for callers
 // that segment the same take again and again with other parameters (the editor's parameter

@@ -35,9 +35,6 @@ struct TakeSegmentation {
   std::vector<std::string> warnings;
 };
 
-// True for "lma" and "lma-paper": the methods that need an Effort model and draw a heatmap.
-bool method_uses_effort_model(const std::string& method);
-
 // Runs the request. Throws InputError for a file that cannot be read, a take without the roles
 // the method needs, one shorter than kMinSegmentFrames (0.67 s), an unknown method or an lma
 // method without a model.
