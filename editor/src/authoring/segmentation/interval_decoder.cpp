@@ -3,56 +3,44 @@
 #include <algorithm>
 #include <cmath>
 
+#include "labanseg/runtime/interval_decoder.h"
+
 namespace labanseg {
 
+// The runtime's IntervalDecoder (the stream's decoder) over the whole take, committed only at
+// the end: the offline optimum, the same code the stream runs.
 std::vector<int> best_interval_set(const std::vector<WeightedInterval>& intervals) {
   std::vector<int> order;
   order.reserve(intervals.size());
+  int lo = 0, hi = -1;
   for (std::size_t i = 0; i < intervals.size(); ++i) {
     const WeightedInterval& w = intervals[i];
     if (w.first <= w.last && std::isfinite(w.weight) && w.weight > 0.0) {
+      if (order.empty() || w.first < lo) lo = w.first;
+      hi = std::max(hi, w.last);
       order.push_back(static_cast<int>(i));
     }
   }
+  if (order.empty()) return {};
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
     const WeightedInterval& a = intervals[static_cast<std::size_t>(x)];
     const WeightedInterval& b = intervals[static_cast<std::size_t>(y)];
     return a.last != b.last ? a.last < b.last : a.first < b.first;
   });
-  const std::size_t n = order.size();
-  std::vector<int> ends(n);
-  for (std::size_t k = 0; k < n; ++k) ends[k] = intervals[static_cast<std::size_t>(order[k])].last;
-  // best[k] = best total over the first k intervals (in `order`); take[k] = interval k-1 in it.
-  std::vector<double> best(n + 1, 0.0);
-  std::vector<char> take(n + 1, 0);
-  std::vector<std::size_t> prev(n + 1, 0);
-  for (std::size_t k = 1; k <= n; ++k) {
-    const WeightedInterval& w = intervals[static_cast<std::size_t>(order[k - 1])];
-    // Intervals ending at or before w.first are compatible; they are the first p in `order`
-    // (ends sorted). Only those before k - 1 count (an interval with last <= first is w itself
-    // only when first == last, which upper_bound over [0, k-1) excludes).
-    const auto it = std::upper_bound(ends.begin(), ends.begin() + static_cast<std::ptrdiff_t>(k - 1), w.first);
-    const std::size_t p = static_cast<std::size_t>(it - ends.begin());
-    const double with = best[p] + w.weight;
-    if (with > best[k - 1]) {
-      best[k] = with;
-      take[k] = 1;
-      prev[k] = p;
-    } else {
-      best[k] = best[k - 1];
-    }
+  IntervalDecoder decoder;
+  (void)decoder.allocate(hi - lo + 2, static_cast<int>(order.size()));
+  decoder.reset(lo);
+  for (int i : order) {
+    const WeightedInterval& w = intervals[static_cast<std::size_t>(i)];
+    (void)decoder.add(DecodedInterval{w.first, w.last, w.weight, static_cast<std::uint32_t>(i)});
   }
-  std::vector<int> chosen;
-  for (std::size_t k = n; k > 0;) {
-    if (take[k]) {
-      chosen.push_back(order[k - 1]);
-      k = prev[k];
-    } else {
-      --k;
-    }
-  }
-  std::reverse(chosen.begin(), chosen.end());
-  return chosen;
+  decoder.close_until(hi);
+  std::vector<DecodedInterval> chosen(order.size());
+  const int n = decoder.finish(chosen.data(), static_cast<int>(chosen.size()));
+  std::vector<int> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) out.push_back(static_cast<int>(chosen[static_cast<std::size_t>(k)].tag));
+  return out;
 }
 
 }  // namespace labanseg

@@ -316,25 +316,9 @@ class ScoredLmaMethod : public SegmentationMethod {
     double speed_scale = 0.0;        // the limb's 95th-percentile speed over the take (limb_speed_scale)
   };
 
-  static double default_weight(PairTerm term) {
-    // Learned from truth (docs/benchmark.md, row lma_learned_weights, fold "all"): a logistic
-    // regression of "the pair matches a truth span" on the standardised terms over the 6,729
-    // eligible candidate pairs of the four tuned sources (656 matching), each source weighing
-    // alike (`labanseg tune --suite ... --learn-pair-weights`). Held out, these weights beat the
-    // hand-chosen ones (depth 0.5, body_depth 0.5, effort_contrast 1, posture 0.5) on three of
-    // the four sources; the length term is off (its ablation lost held out).
-    switch (term) {
-      case PairTerm::kDepth: return -0.18;
-      case PairTerm::kSingle: return -0.03;
-      case PairTerm::kPosture: return 1.11;
-      case PairTerm::kEffortChange: return 0.23;
-      case PairTerm::kEffortContrast: return 0.62;
-      case PairTerm::kLabelAgreement: return 0.04;
-      case PairTerm::kDeviation: return -0.35;
-      case PairTerm::kBodyDepth: return 0.4;
-      default: return 0.0;
-    }
-  }
+  // The shipped weights are the runtime's (pair_terms.h: learned from truth, docs/benchmark.md),
+  // so that the stream scores as `labanseg segment` does.
+  static double default_weight(PairTerm term) { return default_pair_weights()[static_cast<std::size_t>(term)]; }
 
   // What a limb's score depends on besides the weights; the ensemble run behind it is the
   // cost, so it is kept for the last few limbs seen (the tuner re-segments the same takes with

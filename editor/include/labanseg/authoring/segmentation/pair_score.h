@@ -31,35 +31,19 @@
 //                    leaves it 0: it depends on a parameter, so the method fills it
 //                    (length_term()).
 // A term whose inputs are missing (no Effort windows, no ensemble) is 0 for every candidate.
+// The per-candidate maths and the standardisation are the runtime's (runtime/pair_terms.h),
+// which the stream segmenter runs too; this header applies them to a take's vectors.
 #pragma once
 
 #include <array>
 #include <vector>
 
 #include "labanseg/runtime/limb.h"
+#include "labanseg/runtime/pair_terms.h"
 #include "labanseg/runtime/shift_ensemble.h"
 
 namespace labanseg {
 
-enum class PairTerm {
-  kDepth,
-  kSingle,
-  kPosture,
-  kEffortChange,
-  kEffortContrast,
-  kLabelAgreement,
-  kDeviation,
-  kBodyDepth,
-  kLength,
-  kCount
-};
-constexpr int kPairTermCount = static_cast<int>(PairTerm::kCount);
-
-// "depth", "single", "posture", "effort_change", "effort_contrast", "label_agreement",
-// "deviation". Never null.
-const char* pair_term_name(PairTerm term);
-
-constexpr double kSpeedEpsilon = 0.1;  // body units/s, keeps the speed ratios finite
 
 // The Effort of the windows around each boundary frame (LmaLimbAnalysis::boundary_before /
 // boundary_after): 12 floats per frame of `frames`, NaN where the window did not fit the take.
@@ -80,7 +64,6 @@ struct PairTermInput {
 };
 
 using PairTerms = std::array<std::vector<double>, kPairTermCount>;
-using PairWeights = std::array<double, kPairTermCount>;
 
 // Every term for every candidate (each vector has one entry per candidate). Throws nothing;
 // candidates must lie inside the speed signal and the track.
