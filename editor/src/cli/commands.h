@@ -21,5 +21,6 @@ double bench_effort_training(const std::string& data_dir);
 int run_export(int argc, char** argv);
 int run_chain(int argc, char** argv);
 int run_batch(int argc, char** argv);
+int run_stream_eval(int argc, char** argv);
 
 }  // namespace labanseg::cli

@@ -44,6 +44,9 @@ const Command kCommands[] = {
      "                   [--shard I/N | --shard-count N] [--jobs K] [--threads N] [--heatmaps] | batch --merge DIR\n"
      "                   a library of takes (files, folders, manifests): segments JSON per take, DIR/summary.csv/.json; resumable, sharded (docs/batch.md)",
      1},
+    {"stream-eval", labanseg::cli::run_stream_eval,
+     "stream-eval TAKE... [--truth CSV] | stream-eval --suite FILE [--source NAME]  [--model MODEL] [--params FILE] [--commit-delay N]\n"
+     "                   [--candidates-per-push N] [--tolerance S]   the runtime stream's events against offline lma (docs/runtime.md)"},
 };
 
 void print_help() {

@@ -53,10 +53,10 @@ void IntervalDecoder::solve_frame(int f) {
 void IntervalDecoder::close_until(int last_frame) {
   if (frame_capacity_ == 0) return;
   for (int f = frontier_ + 1; f <= last_frame; ++f) {
-    // The ring holds frames (f - capacity, f]: forget the oldest half when it is full.
+    // The ring holds frames (f - capacity, f]: when it is full, forget its oldest eighth.
     if (f - floor_ >= frame_capacity_) {
       forgotten_ += 1;
-      raise_floor(f - frame_capacity_ / 2);
+      raise_floor(f - frame_capacity_ + std::max(1, frame_capacity_ / 8));
     }
     Frame& fr = frame(f);
     fr.begin = next_position_;

@@ -32,20 +32,29 @@ Status fail(Status status, std::string* message, const std::string& text) {
 
 Status check_options(const StreamOptions& o, std::string* message) {
   auto bad = [&](const char* what) { return fail(Status::kInvalidArgument, message, what); };
-  if (!(o.boundaries.sigma_frames >= 0.f && o.boundaries.sigma_frames <= 15.f))
-    return bad("boundaries.sigma_frames must be in [0, 15] frames");
-  if (!std::isfinite(o.boundaries.rise_threshold)) return bad("boundaries.rise_threshold must be finite");
   if (!(o.pruned_speed_threshold > 0.0) || !std::isfinite(o.pruned_speed_threshold))
     return bad("pruned_speed_threshold must be > 0 body units/s");
   if (!(o.speed_sigma_s >= 0.0 && o.speed_sigma_s <= 0.5)) return bad("speed_sigma_s must be in [0, 0.5] s");
-  if (o.limbs != 2 && o.limbs != 4) return bad("limbs must be 2 (arms) or 4 (arms and legs)");
+  if (o.limbs != 0 && o.limbs != 2 && o.limbs != 4)
+    return bad("limbs must be 0 (all mapped), 2 (arms) or 4 (arms and legs)");
+  for (double w : o.weights) {
+    if (!std::isfinite(w)) return bad("weights must be finite");
+  }
+  if (!std::isfinite(o.select_threshold)) return bad("select_threshold must be finite");
+  if (!(o.min_peak_speed >= 0.0) || !std::isfinite(o.min_peak_speed)) return bad("min_peak_speed must be >= 0 body units/s");
+  if (!(o.length_prior_s > 0.0) || !std::isfinite(o.length_prior_s)) return bad("length_prior_s must be > 0 s");
+  if (o.commit_delay_frames < 0 || o.commit_delay_frames > 300) return bad("commit_delay_frames must be in [0, 300]");
+  if (o.candidates_per_push < 0) return bad("candidates_per_push must be >= 0 (0 = no limit)");
+  if (o.effort_window_frames < 0 || o.effort_window_frames > 60) return bad("effort_window_frames must be in [0, 60]");
+  if (o.effort_after_frames < 0 || o.effort_after_frames > o.effort_window_frames)
+    return bad("effort_after_frames must be in [0, effort_window_frames]");
+  if (!o.limb_streams && !o.body_stream) return bad("limb_streams and body_stream are both off: nothing to report");
   if (o.scale_frames < 1 || o.scale_frames > 3000) return bad("scale_frames must be in [1, 3000]");
   if (!(o.max_gap_s > 0.0 && o.max_gap_s <= 10.0)) return bad("max_gap_s must be in (0, 10] s");
   if (o.event_capacity < 1 || o.event_capacity > 65536) return bad("event_capacity must be in [1, 65536]");
   if (o.confidence_window < 1 || o.confidence_window > (1 << 20))
     return bad("confidence_window must be in [1, 1048576]");
   if (o.running_warmup_candidates < 1) return bad("running_warmup_candidates must be >= 1");
-  if (o.end_patience_frames < -1 || o.end_patience_frames > 300) return bad("end_patience_frames must be in [-1, 300]");
   return Status::kOk;
 }
 
@@ -95,7 +104,7 @@ Status StreamSegmenter::create(const EffortModel& model, const StreamSkeleton& s
   if (skeleton.roles != nullptr) def->roles = *skeleton.roles;
   detect_roles(skeleton.joint_names, def->roles);
   std::string missing;
-  const int needed = options.limbs == 4 ? kRoleCount : kRequiredRoleCount;
+  const int needed = options.limbs == 4 ? kRoleCount : kRequiredRoleCount;  // 0: legs when mapped
   for (int r = 0; r < needed; ++r) {
     if (def->roles.count[r] == 0) missing += std::string(missing.empty() ? "" : ", ") + role_name(static_cast<JointRole>(r));
   }
@@ -114,7 +123,7 @@ Status StreamSegmenter::create(const EffortModel& model, const StreamSkeleton& s
     }
   }
   def->legs_mapped = def->roles.has_legs();
-  def->limb_count = options.limbs;
+  def->limb_count = options.limbs != 0 ? options.limbs : (def->legs_mapped ? 4 : 2);
   for (int i = 0; i < def->limb_count; ++i) def->limbs[i] = static_cast<Limb>(i);
 
   def->max_shift = model.max_shift();
@@ -134,28 +143,31 @@ Status StreamSegmenter::create(const EffortModel& model, const StreamSkeleton& s
   def->speed_radius = gaussian_radius(speed_sigma);
   def->speed_kernel.resize(static_cast<std::size_t>(2 * def->speed_radius + 1));
   gaussian_kernel<double>(speed_sigma, Span<double>(def->speed_kernel));
-  def->score_radius = gaussian_radius(options.boundaries.sigma_frames);
-  def->score_kernel.resize(static_cast<std::size_t>(2 * def->score_radius + 1));
-  gaussian_kernel<float>(options.boundaries.sigma_frames, Span<float>(def->score_kernel));
   def->feature_lag = def->max_shift + 2;
+  def->effort_window = options.effort_window_frames;
+  def->effort_after = options.effort_window_frames > 0 ? options.effort_after_frames : 0;
+  def->effort_shortest = std::max(2 * def->max_shift + 2, (def->effort_window + 1) / 2);
+  def->ready_lag = def->feature_lag + def->effort_after;
+  def->weights = options.weights;
+  if (def->effort_window == 0) {  // no Effort windows: the terms are 0 for every candidate
+    def->weights[static_cast<std::size_t>(PairTerm::kEffortChange)] = 0.0;
+    def->weights[static_cast<std::size_t>(PairTerm::kEffortContrast)] = 0.0;
+  }
 
   // Capacities. A frame's boundary status is decided speed_lag frames after it; the feature
   // window of an end reaches 100 frames back plus the lag; minima of the speed are >= 2 frames
-  // apart, so 100 frames hold at most 51 boundaries.
+  // apart, so 100 frames hold at most 51 boundaries. The decoders keep a longest segment, the
+  // commit delay and the lags behind their frontier; a limb's scored candidates are kept as long.
   const int speed_lag = def->speed_radius + 2;
-  const int lag = std::max(speed_lag, def->feature_lag);
-  def->window_frames = kMaxSegmentFrames + 2 * def->feature_lag;
+  const int lag = std::max(speed_lag, def->ready_lag);
+  def->window_frames = kMaxSegmentFrames + def->effort_window + def->effort_after + 2 * def->feature_lag + 2;
   def->frame_capacity = def->window_frames + 2 * lag + 64;
   def->max_starts = (kMaxSegmentFrames - kMinSegmentFrames) / 2 + 2;
-  def->boundary_capacity = (3 * kMaxSegmentFrames + 2 * def->score_radius + 2 * lag) / 2 + 8;
-  def->candidate_capacity = 0;  // below, once the open ends are sized
-  def->end_minima_capacity = kMaxSegmentFrames / 2 + 4;
-  def->start_fill_frames = kMaxSegmentFrames - kMinSegmentFrames + def->score_radius;
-  def->open_end_capacity = (def->start_fill_frames + 2 * def->score_radius + 2 * lag) / 2 + 4;
-  // An end's candidates are kept while it waits for confirmation and, with late_starts, while
-  // it is open.
-  def->candidate_capacity = def->max_starts * (def->open_end_capacity + def->score_radius / 2 + lag / 2 + 8);
-  def->start_span_frames = 3 * kMaxSegmentFrames + 2 * def->score_radius + 1;
+  def->boundary_capacity = (2 * kMaxSegmentFrames + def->effort_window + 2 * lag) / 2 + 8;
+  // A decoder forgets its oldest eighth when full: what it forgets must lie a longest segment
+  // behind the commit horizon.
+  def->decoder_frames = (8 * (2 * kMaxSegmentFrames + options.commit_delay_frames + 2 * lag)) / 7 + 8;
+  def->candidate_capacity = def->max_starts * (def->decoder_frames / 2 + lag + 8);
   def->max_ticks_per_push = static_cast<int>(options.max_gap_s * kClassifierFps) + 2;
   out.definition_ = std::move(def);
   return Status::kOk;
@@ -176,7 +188,7 @@ Limb StreamSegmenter::limb(int i) const {
 }
 int StreamSegmenter::minimum_latency_frames() const {
   if (!definition_) return 0;
-  return definition_->score_radius + std::max(definition_->speed_radius + 2, definition_->feature_lag);
+  return std::max(definition_->speed_radius + 2, definition_->ready_lag) + definition_->options.commit_delay_frames;
 }
 
 // [SECTION] Contexts
@@ -209,6 +221,8 @@ void clear_stream(StreamContextState& ctx) {
   ctx.angle = 0.f;
   ctx.warm_count = 0;
   for (int i = 0; i < def.limb_count; ++i) limb_clear(ctx.limbs[i], def);
+  limb_clear(ctx.pelvis, def);
+  decoders_clear(ctx);
 }
 
 }  // namespace
@@ -230,23 +244,35 @@ Status StreamSegmenter::make_context(StreamContext& out) const {
     limb.limb = def.limbs[i];
     limb.samples.allocate(static_cast<std::size_t>(def.frame_capacity));
     limb.boundaries.allocate(static_cast<std::size_t>(def.boundary_capacity));
-    limb.end_minima.allocate(static_cast<std::size_t>(def.end_minima_capacity));
-    limb.open_ends.allocate(static_cast<std::size_t>(def.open_end_capacity));
     limb.candidates.allocate(static_cast<std::size_t>(def.candidate_capacity));
+    const Status d = limb.decoder.allocate(def.decoder_frames, def.candidate_capacity);
+    if (d != Status::kOk) return d;
     bytes += limb.samples.capacity() * sizeof(LimbSample) + limb.boundaries.capacity() * sizeof(Boundary) +
-             limb.end_minima.capacity() * sizeof(int) + limb.candidates.capacity() * sizeof(CandidateResult) +
-             limb.open_ends.capacity() * sizeof(OpenEnd);
+             limb.candidates.capacity() * sizeof(long long) +
+             static_cast<std::size_t>(def.decoder_frames) * 40 + static_cast<std::size_t>(def.candidate_capacity) * sizeof(DecodedInterval);
   }
+  ctx->pelvis.samples.allocate(static_cast<std::size_t>(def.frame_capacity));
+  ctx->body_speed.allocate(static_cast<std::size_t>(def.frame_capacity));
+  const std::size_t all_candidates = static_cast<std::size_t>(def.limb_count) * static_cast<std::size_t>(def.candidate_capacity);
+  ctx->scored.allocate(all_candidates);
+  ctx->queue.allocate(static_cast<std::size_t>(def.limb_count) * static_cast<std::size_t>(def.boundary_capacity));
+  const Status body = ctx->body_decoder.allocate(def.decoder_frames, static_cast<int>(all_candidates));
+  if (body != Status::kOk) return body;
+  ctx->gather.resize(static_cast<std::size_t>(def.limb_count) * static_cast<std::size_t>(def.max_starts));
+  ctx->committed.resize(static_cast<std::size_t>(def.decoder_frames));
+  bytes += ctx->pelvis.samples.capacity() * sizeof(LimbSample) + ctx->body_speed.capacity() * sizeof(double) +
+           ctx->scored.capacity() * sizeof(ScoredCandidate) + ctx->queue.capacity() * sizeof(QueuedBoundary) +
+           static_cast<std::size_t>(def.decoder_frames) * 40 + all_candidates * sizeof(DecodedInterval) +
+           bytes_of(ctx->gather) + bytes_of(ctx->committed);
   const std::size_t u = static_cast<std::size_t>(def.input_count);
   ctx->window.resize(static_cast<std::size_t>(def.window_frames));
   ctx->rows.resize(static_cast<std::size_t>(def.shift_count) * u);
   ctx->outputs.resize(static_cast<std::size_t>(def.shift_count) * kEffortOutputCount);
   if (def.evaluate_all_features) ctx->all_features.resize(static_cast<std::size_t>(FeatureBank::feature_count()));
   ctx->net_scratch.resize(shift_rows_scratch_size(*def.model, 1));
-  const Status z = ctx->standardizer.set(def.model->training_mean(), def.model->training_std());
+  const Status z = ctx->candidate_inputs.reset(*def.model);
   if (z != Status::kOk) return z;
-  ctx->running_mean.assign(u, 0.0);
-  ctx->running_m2.assign(u, 0.0);
+  (void)ctx->window_inputs.reset(*def.model);
   // Warm the feature bank on the longest window so that later prepares reuse its storage.
   for (LimbFrame& f : ctx->window) f = LimbFrame{{0.f, 0.f, 0.f}, {0.f, -1.f, 0.f}, {0.f, -2.f, 0.f}, {0.f, 1.f, 0.f}, {0.f, -3.f, 0.f}};
   const Status warm = ctx->bank.prepare(Span<const LimbFrame>(ctx->window), def.max_shift);
@@ -254,16 +280,15 @@ Status StreamSegmenter::make_context(StreamContext& out) const {
   std::vector<float> probe(def.features.size());
   (void)ctx->bank.evaluate_selected(0, 1, Span<const int>(def.features.data(), def.features.size()), Span<float>(probe));
   bytes += bytes_of(ctx->window) + bytes_of(ctx->rows) + bytes_of(ctx->all_features) + bytes_of(ctx->outputs) + bytes_of(ctx->net_scratch) +
-           2 * bytes_of(ctx->running_mean) + 2 * bytes_of(ctx->standardizer.mean) +
+           ctx->candidate_inputs.bytes() + ctx->window_inputs.bytes() +
            static_cast<std::size_t>(def.window_frames + 2 * def.max_shift) * 12 * 1024;  // the bank, about
-  ctx->start_scores.resize(static_cast<std::size_t>(std::max(def.start_span_frames, 2 * def.score_radius + 1)));
-  ctx->start_minima.resize(static_cast<std::size_t>(def.boundary_capacity));
   ctx->confidence_sorted.resize(static_cast<std::size_t>(def.options.confidence_window));
   ctx->confidence_arrivals.allocate(static_cast<std::size_t>(def.options.confidence_window));
   ctx->events.allocate(static_cast<std::size_t>(def.options.event_capacity));
-  bytes += bytes_of(ctx->start_scores) + bytes_of(ctx->start_minima) + 2 * bytes_of(ctx->confidence_sorted) +
+  bytes += 2 * bytes_of(ctx->confidence_sorted) +
            ctx->events.capacity() * sizeof(SegmentEvent) + sizeof(StreamContextState);
   ctx->bytes = bytes;
+  ctx->moments = def.options.term_prior;
   clear_stream(*ctx);
   out.state_ = std::move(ctx);
   return Status::kOk;
@@ -277,18 +302,33 @@ void StreamSegmenter::reset(StreamContext& context) const {
   ctx.has_first = false;
   ctx.scale_fixed = false;
   ctx.scale = 0.f;
-  ctx.running_count = 0;
-  std::fill(ctx.running_mean.begin(), ctx.running_mean.end(), 0.0);
-  std::fill(ctx.running_m2.begin(), ctx.running_m2.end(), 0.0);
-  (void)ctx.standardizer.set(definition_->model->training_mean(), definition_->model->training_std());
+  (void)ctx.candidate_inputs.reset(*definition_->model);
+  (void)ctx.window_inputs.reset(*definition_->model);
   ctx.confidence_arrivals.clear();
   ctx.events.clear();
   ctx.next_event_id = 1;
+  ctx.next_motion_id = 1;
+  ctx.moments = definition_->options.term_prior;
 }
 
 // [SECTION] Input frames and timestamps
 
 namespace {
+
+// The whole body's speed of the frames every limb and the pelvis have a smoothed speed for:
+// the fastest end effector (body frame) or the pelvis' world travel (method_lma.cpp's
+// whole_body_speed()).
+void update_body_speed(StreamContextState& ctx) {
+  const StreamDefinition& def = *ctx.definition;
+  long long known = ctx.pelvis.smooth_count;
+  for (int i = 0; i < def.limb_count; ++i) known = std::min(known, ctx.limbs[i].smooth_count);
+  while (ctx.body_speed.end() < known) {
+    const long long f = ctx.body_speed.end();
+    double v = ctx.pelvis.samples[f].smooth_speed;
+    for (int i = 0; i < def.limb_count; ++i) v = std::max(v, ctx.limbs[i].samples[f].smooth_speed);
+    ctx.body_speed.push_back() = v;
+  }
+}
 
 // One 30 Hz world pose into the body frame and every limb.
 void body_tick(StreamContextState& ctx, const RolePose& world, bool valid) {
@@ -299,6 +339,20 @@ void body_tick(StreamContextState& ctx, const RolePose& world, bool valid) {
   for (int i = 0; i < def.limb_count; ++i) {
     StreamLimbState& limb = ctx.limbs[i];
     limb_push(ctx, limb, limb_frame(body, limb.limb), valid);
+  }
+  LimbFrame pelvis{};
+  pelvis.distal = world.p[static_cast<int>(JointRole::kPelvis)] * (1.f / ctx.scale);
+  pelvis_push(ctx, pelvis, valid);
+  update_body_speed(ctx);
+}
+
+// The ticks that waited for the body scale, through the limbs; each one's candidates are scored
+// and decoded before the next (however long the warm-up, the rings never overflow).
+void replay_warm_up(StreamContextState& ctx, std::size_t count) {
+  for (std::size_t k = 0; k < count; ++k) {
+    body_tick(ctx, ctx.warm_world[k], ctx.warm_valid[k] != 0);
+    evaluate_queue(ctx, -1);
+    decode(ctx, false);
   }
 }
 
@@ -323,7 +377,7 @@ void tick(StreamContextState& ctx, const RolePose& world, bool valid) {
   }
   ctx.scale = scale;
   ctx.scale_fixed = true;
-  for (std::size_t k = 0; k < ctx.warm_world.size(); ++k) body_tick(ctx, ctx.warm_world[k], ctx.warm_valid[k] != 0);
+  replay_warm_up(ctx, ctx.warm_world.size());
 }
 
 // The stream ended: what the warm-up still holds is processed with the scale it gives, then
@@ -336,11 +390,24 @@ void end_stream(StreamContextState& ctx) {
     if (scale > 0.f) {
       ctx.scale = scale;
       ctx.scale_fixed = true;
-      for (int k = 0; k < ctx.warm_count; ++k) body_tick(ctx, ctx.warm_world[static_cast<std::size_t>(k)], ctx.warm_valid[static_cast<std::size_t>(k)] != 0);
+      replay_warm_up(ctx, static_cast<std::size_t>(ctx.warm_count));
     }
   }
-  for (int i = 0; i < def.limb_count; ++i) limb_finish(ctx, ctx.limbs[i]);
+  if (ctx.scale_fixed) {
+    for (int i = 0; i < def.limb_count; ++i) limb_finish(ctx, ctx.limbs[i]);
+    pelvis_finish(ctx);
+    update_body_speed(ctx);
+    evaluate_queue(ctx, -1);
+    decode(ctx, true);
+  }
   clear_stream(ctx);
+}
+
+// The candidates this push may score (StreamOptions::candidates_per_push), then the decoders.
+void work(StreamContextState& ctx) {
+  const int budget = ctx.definition->options.candidates_per_push;
+  evaluate_queue(ctx, budget > 0 ? budget : -1);
+  decode(ctx, false);
 }
 
 void start_stream(StreamContextState& ctx, double t) {
@@ -420,6 +487,7 @@ Status StreamSegmenter::push(StreamContext& context, Span<const float> joint_xyz
   const bool tick_valid = valid && ctx.previous_valid;
   ctx.previous_valid = valid;
   for (int k = 0; k < n; ++k) tick(ctx, ctx.ticks[static_cast<std::size_t>(k)], tick_valid);
+  work(ctx);
   return Status::kOk;
 }
 
@@ -449,32 +517,20 @@ int StreamSegmenter::poll(StreamContext& context, Span<SegmentEvent> out) const 
 
 namespace stream_detail {
 
-void emit_event(StreamContextState& ctx, const StreamLimbState& limb, const CandidateResult& c) {
+void emit_event(StreamContextState& ctx, SegmentEvent& e, int start, int end) {
   const StreamDefinition& def = *ctx.definition;
-  SegmentEvent e;
-  e.limb = limb.limb;
-  e.start_s = ctx.stream_t0 + static_cast<double>(ctx.tick_base + c.start) / kClassifierFps;
-  e.end_s = ctx.stream_t0 + static_cast<double>(ctx.tick_base + c.end) / kClassifierFps;
+  e.start_s = ctx.stream_t0 + static_cast<double>(ctx.tick_base + start) / kClassifierFps;
+  e.end_s = ctx.stream_t0 + static_cast<double>(ctx.tick_base + end) / kClassifierFps;
   e.start_frame30 = std::llround((e.start_s - ctx.first_s) * kClassifierFps);
   e.end_frame30 = std::llround((e.end_s - ctx.first_s) * kClassifierFps);
   e.start_native_frame = std::llround((e.start_s - ctx.first_s) * def.native_fps);
   e.end_native_frame = std::llround((e.end_s - ctx.first_s) * def.native_fps);
-  bool finite = std::isfinite(e.start_s) && std::isfinite(e.end_s) && std::isfinite(c.deviation);
-  for (int k = 0; k < kEffortOutputCount; ++k) {
-    e.effort[k] = c.mean12[k];
-    finite = finite && std::isfinite(c.mean12[k]);
-  }
-  for (int f = 0; f < kEffortFactorCount; ++f) {
-    const float* o = &c.mean12[3 * f];
-    int best = 0;
-    for (int k = 1; k < kEffortElementCount; ++k) best = o[k] > o[best] ? k : best;
-    e.element[f] = static_cast<std::int8_t>(best);
-  }
-  e.deviation = c.deviation;
-  e.confidence = deviation_rank(ctx, c.deviation);
   e.confirmed_s = ctx.now_s;
   e.latency_s = ctx.now_s - e.end_s;
-  if (!finite || !std::isfinite(e.latency_s)) {
+  bool finite = std::isfinite(e.start_s) && std::isfinite(e.end_s) && std::isfinite(e.deviation) &&
+                std::isfinite(e.score) && std::isfinite(e.latency_s);
+  for (int k = 0; k < kEffortOutputCount; ++k) finite = finite && std::isfinite(e.effort[k]);
+  if (!finite) {
     ++ctx.stats.events_suppressed;
     return;
   }
@@ -485,4 +541,14 @@ void emit_event(StreamContextState& ctx, const StreamLimbState& limb, const Cand
 }
 
 }  // namespace stream_detail
+
+const char* segment_event_kind_name(SegmentEventKind kind) {
+  switch (kind) {
+    case SegmentEventKind::kStarted: return "started";
+    case SegmentEventKind::kEnded: return "ended";
+    case SegmentEventKind::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
 }  // namespace labanseg

@@ -9,6 +9,8 @@
 #include "labanseg/runtime/boundary_detector.h"
 #include "labanseg/runtime/effort_model.h"
 #include "labanseg/runtime/feature_bank.h"
+#include "labanseg/runtime/interval_decoder.h"
+#include "labanseg/runtime/pair_terms.h"
 #include "labanseg/runtime/limb.h"
 #include "labanseg/runtime/pose_resampler.h"
 #include "labanseg/runtime/segment_event.h"
@@ -65,31 +67,68 @@ struct LimbSample {
 };
 
 // A candidate boundary (a speed minimum below the threshold, or the stream's first or last
-// frame) and the row / column sums of the deviations of the candidates starting / ending there,
-// accumulated in the offline decoder's order.
+// frame) and how far the evaluation of the candidates ending there got.
 struct Boundary {
-  int frame = 0;  // 30 Hz frame of the stream
-  bool evaluated = false;
-  double start_sum = 0.0;
-  int start_count = 0;
-  double end_sum = 0.0;
-  int end_count = 0;
+  int frame = 0;              // 30 Hz frame of the stream
+  bool queued = false;        // in the evaluation queue
+  bool started = false;       // its evaluation began: the fields below are set
+  long long next_start = 0;   // boundary position of the next start to evaluate
+  long long last_start = -1;  // inclusive
+  int w0 = 0, frames = 0;     // the feature window: stream frames [w0, w0 + frames)
+  // The Effort of the windows before and after it (NaN first output: none) and their change
+  // C = |before - after|_1 (NaN when either is missing); set when its evaluation begins.
+  float before[kEffortOutputCount] = {};
+  float after[kEffortOutputCount] = {};
+  double change = 0.0;
 };
 
-// One evaluated candidate segment [start, end] (30 Hz frames, inclusive).
-struct CandidateResult {
+// One scored candidate segment [start, end] (30 Hz frames, inclusive) of limb `limb_index`.
+struct ScoredCandidate {
+  int limb_index = 0;
   int start = 0, end = 0;
   float deviation = 0.f;
   float mean12[kEffortOutputCount] = {};
+  double score = 0.0;    // pair score minus select_threshold
+  bool eligible = false; // reaches min_peak_speed
 };
 
-// A confirmed end whose possible starts' scores are still filling in (late_starts): the starts
-// it was already paired with, so that no pair is emitted twice.
-constexpr int kMaxStartsPerEnd = 48;  // > (100 - 20) / 2 + 2: minima are >= 2 frames apart
-struct OpenEnd {
-  int frame = 0;
-  int paired = 0;
-  int starts[kMaxStartsPerEnd] = {};
+// A boundary whose candidates wait for evaluation (candidates_per_push), in the order they
+// became ready.
+struct QueuedBoundary {
+  int limb_index = 0;
+  long long position = 0;  // in the limb's boundary window
+};
+
+// The standardiser of the nets' inputs: the model's training statistics, or (kRunning) a
+// running mean and spread of the unshifted windows' raw features (Welford, double), used once
+// `warmup` rows were seen (EffortStandardizer::compute's population std and min_std rule).
+struct RunningStandardizer {
+  EffortStandardizer standardizer;
+  std::vector<double> mean, m2;
+  long long count = 0;
+
+  Status reset(const EffortModel& model) {
+    mean.assign(static_cast<std::size_t>(model.input_count()), 0.0);
+    m2.assign(static_cast<std::size_t>(model.input_count()), 0.0);
+    count = 0;
+    return standardizer.set(model.training_mean(), model.training_std());
+  }
+  void add(const float* unshifted, long long warmup);
+  std::size_t bytes() const { return 2 * (mean.capacity() * sizeof(double)) + 2 * standardizer.mean.capacity() * sizeof(float); }
+};
+
+// A motion a track (a limb's decoder, or the body's) has announced with `started` and not yet
+// ended or cancelled.
+struct OpenMotion {
+  bool open = false;
+  std::uint32_t id = 0;
+  int limb_index = 0;
+  int start = 0;   // the boundary it left from (30 Hz frame)
+  int active = 0;  // the frame its speed reached the gate
+  // Activity that began while this motion was open (-1: none): the next motion, announced once
+  // this one ends.
+  int pending = -1;
+  int pending_limb = 0;
 };
 
 }  // namespace stream_detail
@@ -113,23 +152,24 @@ struct StreamDefinition {
   bool evaluate_all_features = false;
   std::vector<std::int32_t> row_index;  // 0 .. shift_count - 1
   bool running_standardizer = false;
+  PairWeights weights{};              // the options' with the Effort-window terms off
 
   int speed_radius = 0;               // Rs, frames
   std::vector<double> speed_kernel;   // 2 Rs + 1 (smoothing.h's gaussian_kernel, double)
-  int score_radius = 0;               // R, frames
-  std::vector<float> score_kernel;    // 2 R + 1 (smoothing.h's gaussian_kernel, float)
   int feature_lag = 0;                // s + 2: frames after a candidate's end its features need
+  int ready_lag = 0;                  // feature_lag + effort_after_frames: frames after a boundary
+                                      // before its candidates can be scored
+  int effort_window = 0;              // W (0: no Effort windows)
+  int effort_after = 0;               // A
+  int effort_shortest = 0;            // the shortest window used, max(2 s + 2, (W + 1) / 2)
 
   // Capacities (elements).
   int frame_capacity = 0;      // limb samples kept (feature windows, speed smoothing)
-  int boundary_capacity = 0;   // boundaries kept (candidate starts, start scores)
-  int candidate_capacity = 0;  // candidate results kept until their end is decided
-  int end_minima_capacity = 0; // confirmed end boundaries kept for pairing
-  int open_end_capacity = 0;   // confirmed ends still re-paired (late_starts)
-  int start_fill_frames = 0;   // frames after an end until its starts' scores are complete
-  int window_frames = 0;       // the longest feature window: 100 + 2 (s + 2) frames
+  int boundary_capacity = 0;   // boundaries kept (candidate starts)
+  int candidate_capacity = 0;  // a limb's scored candidates kept for its decoders
+  int decoder_frames = 0;      // frames an IntervalDecoder keeps behind its frontier
+  int window_frames = 0;       // the longest feature window: 100 + W + A + 2 (s + 2) frames
   int max_starts = 0;          // the most starts one end can pair with (minima are >= 2 apart)
-  int start_span_frames = 0;   // frames of the start-score scratch
   int max_ticks_per_push = 0;
 };
 
@@ -143,14 +183,17 @@ struct StreamLimbState {
   // local_minima() of the smoothed speed, one sample at a time (smoothing.h).
   LocalMinimaTracker speed_minima;
   stream_detail::Window<stream_detail::Boundary> boundaries;  // ascending frames
-  long long next_to_evaluate = 0;  // boundary position
-  long long next_to_smooth = 0;    // boundary position whose smoothed end score comes next
-  MinimaTracker end_tracker;
-  stream_detail::Window<int> end_minima;  // confirmed end boundaries, ascending
-  stream_detail::Window<stream_detail::OpenEnd> open_ends;  // ascending frames
-  bool has_guess = false;           // end_patience_frames: an end paired before it is decided
-  stream_detail::OpenEnd guess;
-  stream_detail::Window<stream_detail::CandidateResult> candidates;
+  long long next_to_queue = 0;     // boundary position
+  long long next_to_evaluate = 0;  // boundary position: the first whose candidates are not all scored
+  // Scored candidates, ascending ends (ties: ascending starts); positions in ctx.scored.
+  stream_detail::Window<long long> candidates;
+  long long limb_cursor = 0;   // candidates window position: the next for the limb's decoder
+  long long body_cursor = 0;   // the next for the body decoder
+  IntervalDecoder decoder;     // SegmentStream::kLimb
+  long long decoded = -1;      // frames closed in `decoder`
+  bool finished = false;       // the stream's last frame is in (limb_finish)
+  bool above_gate = false;     // the smoothed speed is at or above min_peak_speed
+  stream_detail::OpenMotion motion;  // the limb track's
 };
 
 struct StreamContextState {
@@ -183,23 +226,36 @@ struct StreamContextState {
   int warm_count = 0;
 
   StreamLimbState limbs[kLimbCount];
+  // The pelvis' world travel (distal = pelvis / body scale), through the limbs' speed code, and
+  // per frame the whole body's speed: the fastest of the limbs' end effectors and the pelvis.
+  StreamLimbState pelvis;
+  stream_detail::Window<double> body_speed;  // position = 30 Hz frame
 
   // Shift-ensemble scratch (shared by the limbs, one candidate at a time).
   FeatureBank bank;
+  int bank_limb = -1;               // the bank holds this limb's frames from bank_w0 (-1: none)
+  int bank_w0 = 0, bank_frames = 0;
   std::vector<LimbFrame> window;    // window_frames
   std::vector<float> rows;          // shift_count x U features
   std::vector<float> all_features;  // FeatureBank::feature_count() (evaluate_all_features)
   std::vector<float> outputs;       // shift_count x 12
   std::vector<float> net_scratch;   // shift_rows_scratch_size(model, 1)
-  EffortStandardizer standardizer;
-  std::vector<double> running_mean, running_m2;
-  long long running_count = 0;
+  // Candidates are standardised over candidates, the Effort windows over windows, as offline
+  // (the windows' ensemble is a separate call there).
+  stream_detail::RunningStandardizer candidate_inputs, window_inputs;
 
-  // Decoder scratch.
-  std::vector<float> start_scores;  // start_span_frames
-  std::vector<int> start_minima;    // boundary_capacity
+  // Scoring and decoding.
+  PairTermMoments moments;                               // every limb's candidates
+  stream_detail::Window<stream_detail::ScoredCandidate> scored;
+  stream_detail::Window<stream_detail::QueuedBoundary> queue;
+  IntervalDecoder body_decoder;                          // SegmentStream::kBody
+  long long body_decoded = -1;
+  stream_detail::OpenMotion body_motion;
+  std::vector<long long> gather;                         // candidates ending at one frame, all limbs
+  std::vector<DecodedInterval> committed;                // decoder output scratch
+  std::uint32_t next_motion_id = 1;
 
-  // Confidence: the last confidence_window deviations, sorted and in arrival order.
+  // Confidence: the last confidence_window scores (negated), sorted and in arrival order.
   std::vector<float> confidence_sorted;
   stream_detail::Window<float> confidence_arrivals;
 
@@ -210,23 +266,36 @@ struct StreamContextState {
 
 namespace stream_detail {
 
-// stream_limb.cpp: one 30 Hz frame of one limb (valid = the frame is real, not held), and the
-// end of the stream.
+// stream_limb.cpp: one 30 Hz frame of one limb (valid = the frame is real, not held): its
+// speed, minima and boundaries; the end of the stream.
 void limb_push(StreamContextState& ctx, StreamLimbState& limb, const LimbFrame& frame, bool valid);
 void limb_finish(StreamContextState& ctx, StreamLimbState& limb);
 void limb_clear(StreamLimbState& limb, const StreamDefinition& def);
+// The pelvis' travel (ctx.pelvis): speeds only.
+void pelvis_push(StreamContextState& ctx, const LimbFrame& frame, bool valid);
+void pelvis_finish(StreamContextState& ctx);
+// Frames whose candidacy and candidates are decided: [0, decided_frontier()].
+long long decided_frontier(const StreamDefinition& def, const StreamLimbState& limb);
+// Boundaries whose frames are all in go to the evaluation queue (all: at the stream's end).
+void queue_ready_boundaries(StreamContextState& ctx, int limb_index, bool all);
 
-// stream_ensemble.cpp: the deviation and mean outputs of the candidates [a, b] of boundary `b`
-// for every start a in `starts` (ascending), into the limb's candidate window and the
-// boundaries' sums. Frames [window_first, window_last] of the limb must be held.
-void evaluate_boundary(StreamContextState& ctx, StreamLimbState& limb, long long boundary);
-// Confidence of a deviation among the recent candidates, and recording one.
-float deviation_rank(const StreamContextState& ctx, float deviation);
-void record_deviation(StreamContextState& ctx, float deviation);
+// stream_ensemble.cpp: scores up to `budget` candidates of the queued boundaries (the first
+// first; budget < 0: all), into ctx.scored and the limbs' candidate windows.
+void evaluate_queue(StreamContextState& ctx, long long budget);
+// Confidence of a score among the recent candidates', and recording one.
+float score_rank(const StreamContextState& ctx, double score);
+void record_score(StreamContextState& ctx, double score);
 
-// stream_segmenter.cpp: queues an event for candidate [start, end] of `limb`.
-void emit_event(StreamContextState& ctx, const StreamLimbState& limb,
-                const CandidateResult& candidate);
+// stream_decoder.cpp: the decoders advance to what the scored candidates decide (finishing:
+// the stream ended, everything is committed).
+void decode(StreamContextState& ctx, bool finishing);
+void decoders_clear(StreamContextState& ctx);
+// A limb's smoothed speed sample at frame `frame` reached the gate: `started` events.
+void motion_started(StreamContextState& ctx, int limb_index, int frame);
+
+// stream_segmenter.cpp: queues an event (filled but for id, times and frames) spanning 30 Hz
+// stream frames [start, end].
+void emit_event(StreamContextState& ctx, SegmentEvent& event, int start, int end);
 
 }  // namespace stream_detail
 }  // namespace labanseg

@@ -250,6 +250,22 @@ class ScoredLmaMethod : public SegmentationMethod {
     return out;
   }
 
+  // lma_term_moments() (lma_segmenter.h): the raw terms of every limb's candidates.
+  PairTermMoments term_moments(const SegmentationInput& input, const MethodParams& params) const {
+    PairTerms terms;
+    (void)score_limbs(input, params, &terms);
+    PairTermMoments moments;
+    double row[kPairTermCount] = {};
+    for (std::size_t c = 0; c < terms[0].size(); ++c) {
+      for (int t = 0; t < kPairTermCount; ++t) {
+        const std::vector<double>& term = terms[static_cast<std::size_t>(t)];
+        row[t] = c < term.size() ? term[c] : 0.0;
+      }
+      moments.add(row);
+    }
+    return moments;
+  }
+
   // speculate_lma_analyses() (lma_segmenter.h).
   std::size_t speculate(const SegmentationInput& input, const MethodParams& params, double reach,
                         const std::atomic<bool>* cancel) const {
@@ -683,6 +699,10 @@ std::size_t warm_lma_range_features(const SegmentationInput& input, const Method
 
 std::vector<PairSample> lma_pair_samples(const SegmentationInput& input, const MethodParams& params) {
   return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->samples(input, params);
+}
+
+PairTermMoments lma_term_moments(const SegmentationInput& input, const MethodParams& params) {
+  return static_cast<const ScoredLmaMethod*>(shared_method("lma"))->term_moments(input, params);
 }
 
 std::size_t speculate_lma_analyses(const SegmentationInput& input, const MethodParams& params, double reach,

@@ -152,6 +152,32 @@ class PairTermMoments {
   }
   void clear() { *this = PairTermMoments(); }
   std::int64_t count() const { return count_; }
+  double mean(int term) const { return mean_[term]; }
+  double variance(int term) const { return count_ > 0 ? m2_[term] / static_cast<double>(count_) : 0.0; }
+  // Both sets of candidates as one (Chan et al.'s pairwise update).
+  void merge(const PairTermMoments& other) {
+    if (other.count_ == 0) return;
+    if (count_ == 0) {
+      *this = other;
+      return;
+    }
+    const double na = static_cast<double>(count_), nb = static_cast<double>(other.count_), n = na + nb;
+    for (int t = 0; t < kPairTermCount; ++t) {
+      const double delta = other.mean_[t] - mean_[t];
+      mean_[t] += delta * nb / n;
+      m2_[t] += other.m2_[t] + delta * delta * na * nb / n;
+    }
+    count_ += other.count_;
+  }
+  // The same mean and spread standing for `count` candidates (a prior's weight).
+  PairTermMoments with_count(std::int64_t count) const {
+    PairTermMoments out = *this;
+    if (count_ == 0 || count <= 0) return PairTermMoments();
+    const double k = static_cast<double>(count) / static_cast<double>(count_);
+    for (double& m2 : out.m2_) m2 *= k;
+    out.count_ = count;
+    return out;
+  }
   // (value - mean) / sd; 0 while the spread is ~0 (a constant term carries nothing).
   double z(int term, double value) const {
     if (count_ == 0) return 0.0;

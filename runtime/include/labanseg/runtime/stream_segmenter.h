@@ -1,6 +1,6 @@
 // The streaming segmenter (DESIGN.md data flow, "runtime stream"; docs/runtime.md): the offline
-// LMA segmentation of one limb (authoring/lma_segmenter.h, analyse_limb_lma, pruned search) made
-// causal, for live skeletons.
+// `lma` method (authoring: method_lma.cpp: pruned search, shift ensemble, pair score, interval
+// decoder) made causal, for live skeletons.
 //
 // Job style (ozz-animation): a StreamSegmenter is built once from an EffortModel and a skeleton
 // description and is immutable afterwards; each character has a StreamContext the caller owns,
@@ -15,29 +15,29 @@
 // (any input rate -> the classifier's 30 Hz) -> body frame (facing from the hips or shoulders,
 // scale fixed from the first `scale_frames` 30 Hz frames) -> per limb: the end effector's
 // smoothed speed and its minima below the threshold (the candidate boundaries), the shift
-// ensemble's deviation D(a, b) of every candidate pair as soon as its frames are in, the end
-// score of each boundary (mean D of the candidates ending there), its Gaussian smoothing and
-// minima (boundary_detector.h, the same code the offline decoder runs), and for each confirmed
-// end the starts paired from what is known then.
+// ensemble of every candidate pair as soon as its frames are in, its pair score, and the
+// decoders below.
 //
-// Causality and latency. The offline decoder keeps an end boundary e when the smoothed end
-// score of the next boundary e2 > e is higher; that score is final once e2 + R frames have their
-// candidates decided, R = ceil(3 sigma) (6 frames at the default sigma 2), and a frame's
-// candidacy and candidates are decided max(Rs + 2, s + 2) frames after it (Rs = the speed
-// smoothing radius, 5 at 0.05 s; s = the model's max shift). The exact decision therefore comes
-// (e2 - e) + R + max(Rs + 2, s + 2) 30 Hz frames after the motion's end, plus up to one input
-// frame: 13 frames (0.43 s) plus the gap to the next boundary at the defaults
-// (minimum_latency_frames() gives the fixed part). By default an end that no boundary follows is
-// also paired as soon as its own score is final, 13 frames after it (a guess; see
-// StreamOptions::end_patience_frames). With the same body scale and training-set
-// standardisation, every event's numbers are the offline candidate's, and the exact decisions
-// are the offline ones. Differences from offline, all documented in docs/runtime.md:
-//  - start boundaries are the minima of the start scores known when an end is confirmed (a start
-//    score is the mean over candidates whose end is already decided; offline it uses every end);
+// Decisions (issue 20). Each candidate [a, b] is scored as the offline `lma` method scores it
+// (pair_terms.h, the same code) once its frames are in, and goes to two decoders of the offline
+// method's kind (interval_decoder.h, the same code): one per limb and one over all limbs (the
+// body stream, what `labanseg segment` outputs). A decoder commits the segments of its current
+// best set that end commit_delay_frames before its frontier; an `ended` event reports each once,
+// and later segments cannot overlap it. `started` comes when a limb's smoothed speed first
+// reaches min_peak_speed after a boundary; `cancelled` when that activity ended
+// (commit_delay_frames past the limb's next boundary) with no segment on the best set covering it.
+//
+// Latency. A candidate ending at b is scored max(Rs + 2, s + 2) 30 Hz frames after b (Rs = the
+// speed smoothing radius, 5 at 0.05 s; s = the model's max shift: 7 frames with the shipped
+// model), and committed commit_delay_frames later: 10 frames (0.33 s) at the defaults, plus up
+// to one input frame (minimum_latency_frames()). Differences from offline, in docs/runtime.md:
+//  - the terms' mean and spread are running estimates over the candidates seen so far, not
+//    the take's; the effort_change and effort_contrast terms are left out;
+//  - a committed segment is never revised: offline may prefer a longer one seen later;
 //  - the body scale is the median over the first scale_frames frames, not the whole take;
 //  - per-group models are standardised with a running estimate over the candidates seen so far
 //    (StreamStandardization::kRunning), offline over the whole take's candidates;
-//  - confidence ranks a segment among the last confidence_window candidates, not the take's.
+//  - confidence ranks a segment's score among the last confidence_window candidates', not the take's.
 //
 // Robustness (counted in StreamStats, never a crash or a NaN event): a frame with a NaN,
 // infinite or absurd (> 1e6) coordinate in a mapped joint holds the last good pose; a repeated
@@ -57,9 +57,9 @@
 #include <string_view>
 
 #include "labanseg/runtime/body_frame.h"
-#include "labanseg/runtime/boundary_detector.h"
 #include "labanseg/runtime/effort_model.h"
 #include "labanseg/runtime/joint_roles.h"
+#include "labanseg/runtime/pair_terms.h"
 #include "labanseg/runtime/segment_event.h"
 #include "labanseg/runtime/span.h"
 #include "labanseg/runtime/status.h"
@@ -84,25 +84,45 @@ enum class StreamStandardization {
 };
 
 struct StreamOptions {
-  // The decoder, as LmaOptions (authoring/lma_segmenter.h) has it.
-  BoundaryParams boundaries;               // sigma (30 Hz frames, <= 15), rise threshold
-  double pruned_speed_threshold = 1.5;     // body units/s: speed minima below it are boundaries
+  // Candidates, as the offline `lma` method's defaults have them (method_lma.cpp).
+  double pruned_speed_threshold = 0.75;    // body units/s: speed minima below it are boundaries
   double speed_sigma_s = 0.05;             // smoothing of that speed, seconds (<= 0.5)
-  int limbs = 2;                           // 2 = both arms, 4 = arms and legs (legs mapped)
+  // 0: arms and legs when the legs are mapped, else the arms; 2: the arms; 4: arms and legs
+  // (the leg roles must be mapped).
+  int limbs = 0;
   FacingSource facing = FacingSource::kHipsIfMapped;
   StreamStandardization standardization = StreamStandardization::kModelDefault;
-  // Early guesses (default 0). -1: an end is only confirmed as the offline decoder decides it, when the
-  // next candidate boundary's smoothed score is final. P >= 0: when no candidate boundary
-  // follows within P frames after a waiting end's own smoothed score is final, that end is
-  // also paired at once (a guess that the score rises next), at most R + lag + P frames after
-  // it; the exact decision still runs, adds the pairs the guess missed, and a guess it refutes
-  // is counted in StreamStats::refuted_guesses (its events stay: events are never retracted).
-  int end_patience_frames = 0;
-  // Starts: false pairs an end once, with the start minima known when it is confirmed. true
-  // also re-pairs it while the start scores of its possible starts fill in (until they are
-  // complete, 80 + R frames after the end), emitting late the pairs that appear: closer to the
-  // offline segments, some events later.
-  bool late_starts = true;
+  // The decoder, as `lma` has it: a candidate's pair score is the weighted sum of its terms'
+  // z-scores (pair_terms.h; the stream's mean and spread are running estimates over the
+  // candidates scored so far) minus select_threshold; only candidates whose limb reaches
+  // min_peak_speed inside them can be chosen.
+  PairWeights weights = default_pair_weights();
+  // The effort_change and effort_contrast terms read the Effort of the windows [m - W, m - 1]
+  // and [m + 1, m + A] around each boundary m (W = effort_window_frames, 0 = both terms off; as
+  // offline). The window after a boundary delays its candidates' scores by A frames: A = W is
+  // offline's window (+0.67 s at W = 20), A = 0 leaves the after-windows out (as offline at a
+  // take's end); a window shorter than max(2 s + 2, W / 2) frames is left out (docs/runtime.md
+  // measures the trade).
+  int effort_window_frames = 20;
+  int effort_after_frames = 0;
+  double select_threshold = 0.5;           // score units
+  double min_peak_speed = 2.0;             // body units/s
+  double length_prior_s = 1.5;             // the length term's typical motion length (s, > 0)
+  // Where the terms' running mean and spread start: a prior standing for term_prior.count()
+  // candidates, merged with those the stream scores (empty: the stream's own from the first).
+  // Offline moments of a take with a huge count make the standardisation the offline one.
+  PairTermMoments term_prior;
+  // Commitment: a segment on the best set is reported (`ended`) once every candidate ending up
+  // to this many 30 Hz frames after it is scored, and never revised. 0 = at once; larger waits
+  // for later candidates that might replace it (closer to offline, later events).
+  int commit_delay_frames = 3;
+  // Work per push: 0 evaluates every candidate that became ready in the push that made it
+  // ready; N > 0 at most N candidates a push (the rest wait in a queue for the next pushes), so
+  // that no push carries a whole boundary's candidates. The events are the same either way;
+  // only their timing moves.
+  int candidates_per_push = 0;
+  bool limb_streams = true;                // per-limb decoders (SegmentStream::kLimb)
+  bool body_stream = true;                 // the body decoder (SegmentStream::kBody)
   int running_warmup_candidates = 16;      // kRunning: training stats until this many candidates
   int scale_frames = 30;                   // 30 Hz frames whose median body scale is kept (>= 1)
   double max_gap_s = 0.5;                  // a longer timestamp gap ends the stream (s, > 0, <= 10)
@@ -125,11 +145,14 @@ struct StreamStats {
   std::uint64_t stream_restarts = 0;      // gaps > max_gap_s or clock restarts: stream ended, restarted
   std::uint64_t candidates_evaluated = 0; // candidate segments through the shift ensemble
   std::uint64_t candidates_skipped = 0;   // candidates whose frames had left the ring buffer
-  std::uint64_t events_confirmed = 0;
-  std::uint64_t events_dropped = 0;       // confirmed while the event queue was full (oldest lost)
+  std::uint64_t candidates_queued_max = 0;  // most candidates waiting at once (candidates_per_push)
+  std::uint64_t events_confirmed = 0;     // events queued (all kinds)
+  std::uint64_t events_dropped = 0;       // queued while the event queue was full (oldest lost)
   std::uint64_t events_suppressed = 0;    // events that would have held a non-finite number
-  std::uint64_t guessed_ends = 0;         // ends paired early (end_patience_frames >= 0)
-  std::uint64_t refuted_guesses = 0;      // of those, ends the exact decoder did not keep
+  std::uint64_t motions_started = 0;      // per stream kind summed
+  std::uint64_t motions_ended = 0;
+  std::uint64_t motions_cancelled = 0;
+  std::uint64_t decoder_forgotten_frames = 0;  // decoder floors moved by its capacity
 };
 
 class StreamSegmenter;
@@ -180,8 +203,8 @@ class StreamSegmenter {
   // Limbs segmented (StreamOptions::limbs) and the i-th of them.
   int limb_count() const;
   Limb limb(int i) const;
-  // The fixed part of the confirmation latency in 30 Hz frames: R + max(Rs + 2, s + 2) (see the
-  // header comment); an event comes this many frames after the next boundary past its end.
+  // The fixed part of an `ended` event's latency in 30 Hz frames: max(Rs + 2, s + 2) +
+  // commit_delay_frames (see the header comment).
   int minimum_latency_frames() const;
 
   // Allocates a context's state (ring buffers sized from the model's max shift, the 100-frame

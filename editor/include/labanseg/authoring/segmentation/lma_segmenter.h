@@ -135,6 +135,10 @@ struct PairSample {
 };
 std::vector<PairSample> lma_pair_samples(const SegmentationInput& input, const MethodParams& params);
 
+// The mean and spread of every pair term over the candidates `lma` scores on the take with
+// `params` (what its z-scores standardise with; the stream segmenter's StreamOptions::term_prior).
+PairTermMoments lma_term_moments(const SegmentationInput& input, const MethodParams& params);
+
 // For `lma` on a take segmented repeatedly (input.repeated): fills each selected limb's range
 // cache (warm_limb_lma) for an analysis with `params`, so that segmenting with them later
 // reads the rows. Returns the ranges computed; stops early when `cancel` becomes true.
