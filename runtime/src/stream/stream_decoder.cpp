@@ -1,7 +1,7 @@
 // The stream's decisions (stream_segmenter.h, "Decisions"): the scored candidates into the
 // per-limb decoders and the body decoder (interval_decoder.h, the offline `lma` decoder),
-// frame by frame; what they commit becomes `ended` events; the activity gate's `started`
-// events and their `cancelled` ones.
+// frame by frame; what they commit becomes `ended` events; the activity gate's crossings
+// become `started` events as the decoders close their frames, and `cancelled` ones.
 //
 // [SECTION] Candidates into decoders
 // [SECTION] Motions: started, ended, cancelled
@@ -67,16 +67,6 @@ int boundary_before(const StreamLimbState& limb, int frame) {
   return 0;
 }
 
-// The first boundary of the limb after `frame`, or -1.
-int boundary_after(const StreamLimbState& limb, int frame) {
-  int found = -1;
-  for (long long p = limb.boundaries.end() - 1; p >= limb.boundaries.first(); --p) {
-    if (limb.boundaries[p].frame <= frame) break;
-    found = limb.boundaries[p].frame;
-  }
-  return found;
-}
-
 void open_motion(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream, int limb_index, int active) {
   motion.open = true;
   motion.id = ctx.next_motion_id++;
@@ -97,9 +87,13 @@ void announce(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream,
   open_motion(ctx, motion, stream, limb_index, active);
 }
 
-// A committed segment: the open motion's `ended` when its activity began before the segment's
-// end, else a motion of its own (`started` then `ended`).
+void cancel(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream);
+
+// A committed segment: the open motion's `ended` when it holds the frame where the motion's
+// activity began; when it lies after that frame the motion was not kept (`cancelled`: nothing
+// can hold that frame any more) and the segment is a motion of its own (`started`, `ended`).
 void report_ended(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream, const ScoredCandidate& c) {
+  if (motion.open && motion.active < c.start) cancel(ctx, motion, stream);
   std::uint32_t id = 0;
   if (motion.open && motion.active <= c.end) {
     id = motion.id;
@@ -120,7 +114,7 @@ void report_ended(StreamContextState& ctx, OpenMotion& motion, SegmentStream str
   }
   e.deviation = c.deviation;
   e.score = static_cast<float>(c.score);
-  e.confidence = score_rank(ctx, c.score);
+  e.confidence = c.confidence;
   ++ctx.stats.motions_ended;
   emit_event(ctx, e, c.start, c.end);
   // Activity that began after this segment is the next motion: announced now.
@@ -145,18 +139,22 @@ void cancel(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream) {
   }
 }
 
-// An open motion whose activity ended (its limb's next boundary is commit_delay_frames behind
-// the frontier) while the decoder's best set holds nothing ending at or after it: cancelled.
-void check_cancel(StreamContextState& ctx, const IntervalDecoder& decoder, OpenMotion& motion, SegmentStream stream,
-                  int frontier) {
+// An open motion no segment can hold any more: every candidate holding its activity's frame
+// ends within a longest segment after it, and would have been committed by now.
+void check_cancel(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream, int frontier) {
   if (!motion.open) return;
-  const int rest = boundary_after(ctx.limbs[motion.limb_index], motion.active);
-  if (rest < 0 || rest > frontier - ctx.definition->options.commit_delay_frames) return;
-  const int n = decoder.peek(ctx.committed.data(), static_cast<int>(ctx.committed.size()));
-  for (int k = 0; k < n; ++k) {
-    if (ctx.committed[static_cast<std::size_t>(k)].last >= motion.active) return;
+  const int horizon = frontier - ctx.definition->options.commit_delay_frames;
+  if (horizon >= motion.active + kMaxSegmentFrames) cancel(ctx, motion, stream);
+}
+
+// Announces the limb's gate crossings at `frame` (from `cursor` on) on a track.
+void announce_crossings(StreamContextState& ctx, int limb_index, long long& cursor, int frame, OpenMotion& motion,
+                        SegmentStream stream) {
+  const StreamLimbState& limb = ctx.limbs[limb_index];
+  cursor = std::max(cursor, limb.crossings.first());
+  for (; cursor < limb.crossings.end() && limb.crossings[cursor] <= frame; ++cursor) {
+    announce(ctx, motion, stream, limb_index, limb.crossings[cursor]);
   }
-  cancel(ctx, motion, stream);
 }
 
 // [SECTION] decode
@@ -171,7 +169,7 @@ void close_frame(StreamContextState& ctx, IntervalDecoder& decoder, OpenMotion& 
     const long long position = position_of(ctx, ctx.committed[static_cast<std::size_t>(k)].tag);
     if (ctx.scored.holds(position)) report_ended(ctx, motion, stream, ctx.scored[position]);
   }
-  if (!finishing) check_cancel(ctx, decoder, motion, stream, frame);
+  if (!finishing) check_cancel(ctx, motion, stream, frame);
 }
 
 void finish_track(StreamContextState& ctx, IntervalDecoder& decoder, OpenMotion& motion, SegmentStream stream) {
@@ -185,6 +183,7 @@ void decode_limb(StreamContextState& ctx, int limb_index, bool finishing) {
   StreamLimbState& limb = ctx.limbs[limb_index];
   const long long frontier = limb_frontier(def, limb);
   for (long long f = limb.decoded + 1; f <= frontier; ++f) {
+    announce_crossings(ctx, limb_index, limb.limb_crossing, static_cast<int>(f), limb.motion, SegmentStream::kLimb);
     take_candidates(ctx, limb, limb.limb_cursor, static_cast<int>(f), [&](long long position, const ScoredCandidate& c) {
       (void)limb.decoder.add(DecodedInterval{c.start, c.end, c.score, tag_of(position)});
     });
@@ -202,6 +201,9 @@ void decode_body(StreamContextState& ctx, bool finishing) {
     frontier = i == 0 ? f : std::min(frontier, f);
   }
   for (long long f = ctx.body_decoded + 1; f <= frontier; ++f) {
+    for (int i = 0; i < def.limb_count; ++i) {
+      announce_crossings(ctx, i, ctx.limbs[i].body_crossing, static_cast<int>(f), ctx.body_motion, SegmentStream::kBody);
+    }
     // Every limb's candidates ending at f, in the offline order: ascending starts, ties in limb order.
     std::size_t n = 0;
     for (int i = 0; i < def.limb_count; ++i) {
@@ -229,12 +231,6 @@ void decode_body(StreamContextState& ctx, bool finishing) {
 
 }  // namespace
 
-void motion_started(StreamContextState& ctx, int limb_index, int frame) {
-  const StreamOptions& o = ctx.definition->options;
-  if (o.limb_streams) announce(ctx, ctx.limbs[limb_index].motion, SegmentStream::kLimb, limb_index, frame);
-  if (o.body_stream) announce(ctx, ctx.body_motion, SegmentStream::kBody, limb_index, frame);
-}
-
 void decode(StreamContextState& ctx, bool finishing) {
   const StreamDefinition& def = *ctx.definition;
   if (def.options.limb_streams) {
@@ -255,6 +251,7 @@ void decoders_clear(StreamContextState& ctx) {
   ctx.queue.clear();
   ctx.body_speed.clear();
   ctx.bank_limb = -1;
+  ctx.job = EnsembleJob{};
 }
 
 }  // namespace labanseg::stream_detail

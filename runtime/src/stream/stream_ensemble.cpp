@@ -41,27 +41,44 @@ void RunningStandardizer::add(const float* unshifted, long long warmup) {
 
 namespace {
 
-// Evaluates candidate [a, b] on the prepared bank whose frame 0 is stream frame `w0`: the
-// ensemble's deviation and mean outputs, and the label agreement. False when the bank refused a
-// range (never expected: the window covers every range).
-bool evaluate_candidate(StreamContextState& ctx, int w0, int a, int b, ScoredCandidate& out, float& agreement,
-                        RunningStandardizer& inputs) {
+// The ensemble of one range [a, b] (a candidate or an Effort window), resumable: the features
+// of its (2s+1)^2 shifted ranges, up to `budget` of them a call (shift index order), on the
+// prepared bank whose frame 0 is stream frame `w0`; true once every range is in ctx.rows.
+bool job_ranges(StreamContextState& ctx, int w0, int a, int b, long long& budget) {
   const StreamDefinition& def = *ctx.definition;
-  const int s = def.max_shift;
+  EnsembleJob& job = ctx.job;
+  if (!job.active || job.a != a || job.b != b) job = EnsembleJob{true, a, b, 0, false};
+  const int s = def.max_shift, side = 2 * s + 1;
   const std::size_t u = static_cast<std::size_t>(def.input_count);
   const Span<const int> features(def.features.data(), def.features.size());
-  for (int i = -s; i <= s; ++i) {
-    for (int j = -s; j <= s; ++j) {
-      const std::size_t k = static_cast<std::size_t>(effort_shift_index(i, j, s));
-      float* row = ctx.rows.data() + k * u;
-      if (def.evaluate_all_features) {
-        if (ctx.bank.evaluate(a + i - w0, b + j - w0, Span<float>(ctx.all_features)) != Status::kOk) return false;
-        for (std::size_t q = 0; q < u; ++q) row[q] = ctx.all_features[static_cast<std::size_t>(def.features[q])];
-      } else if (ctx.bank.evaluate_selected(a + i - w0, b + j - w0, features, Span<float>(row, u)) != Status::kOk) {
-        return false;
+  while (job.next < def.shift_count && budget != 0) {
+    const int k = job.next++;
+    if (budget > 0) --budget;
+    const int i = k / side - s, j = k % side - s;  // effort_shift_index's inverse
+    float* row = ctx.rows.data() + static_cast<std::size_t>(k) * u;
+    if (def.evaluate_all_features) {
+      if (ctx.bank.evaluate(a + i - w0, b + j - w0, Span<float>(ctx.all_features)) != Status::kOk) {
+        job.failed = true;
+        continue;
       }
+      for (std::size_t q = 0; q < u; ++q) row[q] = ctx.all_features[static_cast<std::size_t>(def.features[q])];
+    } else if (ctx.bank.evaluate_selected(a + i - w0, b + j - w0, features, Span<float>(row, u)) != Status::kOk) {
+      job.failed = true;
     }
   }
+  return job.next == def.shift_count;
+}
+
+// The job's ranges are in: standardised, through the model's shift classifiers, Eq. 1-2 — with
+// the functions evaluate_shift_ensemble() uses, so the numbers are the offline ones. The
+// deviation, mean outputs and label agreement into `out`; false when a range or net failed
+// (never expected: the window covers every range).
+bool job_finish(StreamContextState& ctx, RunningStandardizer& inputs, ScoredCandidate& out, float& agreement) {
+  const StreamDefinition& def = *ctx.definition;
+  EnsembleJob& job = ctx.job;
+  job.active = false;
+  if (job.failed) return false;
+  const std::size_t u = static_cast<std::size_t>(def.input_count);
   if (def.running_standardizer) {
     inputs.add(ctx.rows.data() + static_cast<std::size_t>(def.model->unshifted_index()) * u,
                def.options.running_warmup_candidates);
@@ -75,8 +92,8 @@ bool evaluate_candidate(StreamContextState& ctx, int w0, int a, int b, ScoredCan
         Span<float>(ctx.net_scratch));
     if (st != Status::kOk) return false;
   }
-  out.start = a;
-  out.end = b;
+  out.start = job.a;
+  out.end = job.b;
   out.deviation = ensemble_deviation(Span<const float>(ctx.outputs), def.shift_count,
                                      Span<float>(out.mean12, kEffortOutputCount));
   agreement = ensemble_label_agreement(Span<const float>(ctx.outputs), def.shift_count,
@@ -134,25 +151,24 @@ bool prepare_window(StreamContextState& ctx, int limb_index, const Boundary& end
 
 // The mean Effort of the window [first, last] into `out` (NaN first output when it is shorter
 // than the shortest window, or the ensemble refused it): lma_segmenter.cpp's boundary_effort().
-void window_effort(StreamContextState& ctx, const Boundary& end, int first, int last, float* out) {
+// Resumable: false while its ranges are not all in (budget spent).
+bool window_effort(StreamContextState& ctx, const Boundary& end, int first, int last, float* out, long long& budget) {
   out[0] = std::nanf("");
-  if (last - first + 1 < ctx.definition->effort_shortest) return;
+  if (last - first + 1 < ctx.definition->effort_shortest) return true;
+  if (!job_ranges(ctx, end.w0, first, last, budget)) return false;
   ScoredCandidate w;
   float agreement = 0.f;
-  if (evaluate_candidate(ctx, end.w0, first, last, w, agreement, ctx.window_inputs)) {
-    std::copy(w.mean12, w.mean12 + kEffortOutputCount, out);
-  }
+  if (job_finish(ctx, ctx.window_inputs, w, agreement)) std::copy(w.mean12, w.mean12 + kEffortOutputCount, out);
+  return true;
 }
 
 // First visit of a queued boundary b: its starts (earlier boundaries a with 20 <= b - a + 1 <=
-// 100, pruned_candidates()), the feature window (two frames beyond every shifted range of the
-// candidates and of b's Effort windows, clamped to the stream), the Effort windows. Returns how
-// many ensemble evaluations it ran (the windows).
-int begin_boundary(StreamContextState& ctx, int limb_index, long long position) {
+// 100, pruned_candidates()) and the feature window (two frames beyond every shifted range of the
+// candidates and of b's Effort windows, clamped to the stream), prepared in the bank.
+void begin_boundary(StreamContextState& ctx, int limb_index, long long position, long long& budget) {
   const StreamDefinition& def = *ctx.definition;
   StreamLimbState& limb = ctx.limbs[limb_index];
   Boundary& end = limb.boundaries[position];
-  end.started = true;
   const int b = end.frame;
   long long first_start = position;
   while (first_start - 1 >= limb.boundaries.first() &&
@@ -180,18 +196,70 @@ int begin_boundary(StreamContextState& ctx, int limb_index, long long position) 
   end.last_start = last_start;
   end.before[0] = end.after[0] = std::nanf("");
   end.change = std::nan("");
+  end.after_last = after1;
   end.w0 = static_cast<int>(std::max(window_start(first_start), held_first));
   end.frames = static_cast<int>(std::min<long long>(last_frame, static_cast<long long>(std::max(b, after1)) + lag)) - end.w0 + 1;
-  if (end.frames > static_cast<int>(ctx.window.size()) || !prepare_window(ctx, limb_index, end)) {
-    if (last_start >= first_start) ctx.stats.candidates_skipped += static_cast<std::uint64_t>(last_start - first_start + 1);
-    end.last_start = first_start - 1;
-    return 0;
+  end.usable = end.frames <= static_cast<int>(ctx.window.size()) && prepare_window(ctx, limb_index, end);
+  // Preparing the bank costs about a shifted range's features per 4 frames (measured on 86_01).
+  if (budget > 0) budget = std::max<long long>(0, budget - std::max(1, end.frames / 4));
+  if (!end.usable && last_start >= first_start) {
+    ctx.stats.candidates_skipped += static_cast<std::uint64_t>(last_start - first_start + 1);
   }
-  if (def.effort_window == 0) return 0;
-  if (std::max(0, before0 - lag) >= end.w0) window_effort(ctx, end, before0, b - 1, end.before);
-  if (def.effort_after > 0) window_effort(ctx, end, b + 1, after1, end.after);
-  end.change = effort_change_point(end.before, end.after);
-  return 2;
+}
+
+// A boundary's work (stream_state.h's Boundary::stage), as far as `budget` (shifted ranges)
+// goes: the window, the Effort window before, the one after, then its candidates. Returns true
+// once the boundary is complete.
+bool boundary_work(StreamContextState& ctx, const QueuedBoundary& q, long long& budget) {
+  const StreamDefinition& def = *ctx.definition;
+  StreamLimbState& limb = ctx.limbs[q.limb_index];
+  Boundary& end = limb.boundaries[q.position];
+  if (end.stage == 0) {
+    begin_boundary(ctx, q.limb_index, q.position, budget);
+    end.stage = 1;
+  }
+  const bool windows = end.usable && def.effort_window > 0;
+  if (end.stage == 1) {
+    const int before0 = std::max(0, end.frame - def.effort_window);
+    if (windows && std::max(0, before0 - def.feature_lag) >= end.w0) {
+      if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
+      if (!window_effort(ctx, end, before0, end.frame - 1, end.before, budget)) return false;
+    }
+    end.stage = 2;
+  }
+  if (end.stage == 2) {
+    if (windows && def.effort_after > 0) {
+      if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
+      if (!window_effort(ctx, end, end.frame + 1, end.after_last, end.after, budget)) return false;
+    }
+    end.change = effort_change_point(end.before, end.after);
+    end.stage = 3;
+  }
+  while (end.usable && end.next_start <= end.last_start) {
+    if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
+    const long long start = end.next_start;
+    if (!limb.boundaries.holds(start)) {
+      ++ctx.stats.candidates_skipped;
+      ++end.next_start;
+      continue;
+    }
+    if (!job_ranges(ctx, end.w0, limb.boundaries[start].frame, end.frame, budget)) return false;
+    ++end.next_start;
+    ScoredCandidate c;
+    c.limb_index = q.limb_index;
+    float agreement = 0.f;
+    if (!job_finish(ctx, ctx.candidate_inputs, c, agreement)) {
+      ++ctx.stats.candidates_skipped;
+      continue;
+    }
+    ++ctx.stats.candidates_evaluated;
+    score_candidate(ctx, limb, start, q.position, c, agreement);
+    record_score(ctx, c.score);
+    c.confidence = score_rank(ctx, c.score);
+    limb.candidates.push_back() = ctx.scored.end();
+    ctx.scored.push_back() = c;
+  }
+  return true;
 }
 
 }  // namespace
@@ -204,37 +272,15 @@ void evaluate_queue(StreamContextState& ctx, long long budget) {
       ctx.queue.pop_front();
       continue;
     }
-    Boundary& end = limb.boundaries[q.position];
-    if (!end.started) {
-      const int windows = begin_boundary(ctx, q.limb_index, q.position);
-      if (budget > 0) budget = std::max<long long>(0, budget - windows);
-    }
-    bool ok = true;
-    if (end.next_start <= end.last_start && !prepare_window(ctx, q.limb_index, end)) {
-      ctx.stats.candidates_skipped += static_cast<std::uint64_t>(end.last_start - end.next_start + 1);
-      ok = false;
-    }
-    for (; ok && end.next_start <= end.last_start && budget != 0; ++end.next_start) {
-      if (budget > 0) --budget;
-      if (!limb.boundaries.holds(end.next_start)) {
-        ++ctx.stats.candidates_skipped;
-        continue;
-      }
-      ScoredCandidate c;
-      c.limb_index = q.limb_index;
-      float agreement = 0.f;
-      if (!evaluate_candidate(ctx, end.w0, limb.boundaries[end.next_start].frame, end.frame, c, agreement,
-                              ctx.candidate_inputs)) {
-        ++ctx.stats.candidates_skipped;
-        continue;
-      }
-      ++ctx.stats.candidates_evaluated;
-      score_candidate(ctx, limb, end.next_start, q.position, c, agreement);
-      record_score(ctx, c.score);
-      limb.candidates.push_back() = ctx.scored.end();
-      ctx.scored.push_back() = c;
-    }
-    if (ok && end.next_start <= end.last_start) break;  // the budget ran out inside this boundary
+    // Catching up: a boundary whose frames are about to leave the ring is finished now, whatever
+    // the budget (the queue fell behind: the input brings more candidates than the budget).
+    const StreamDefinition& def = *ctx.definition;
+    const long long earliest = static_cast<long long>(limb.boundaries[q.position].frame) - kMaxSegmentFrames -
+                               def.effort_window - def.feature_lag;
+    long long unlimited = -1;
+    const bool catch_up = budget >= 0 && earliest - limb.samples.first() < def.max_ticks_per_push + 2;
+    if (catch_up) ++ctx.stats.catch_ups;
+    if (!boundary_work(ctx, q, catch_up ? unlimited : budget)) break;  // the budget ran out inside it
     ctx.queue.pop_front();
     limb.next_to_evaluate = q.position + 1;
   }
@@ -244,7 +290,7 @@ void evaluate_queue(StreamContextState& ctx, long long budget) {
     const StreamLimbState& limb = ctx.limbs[q.limb_index];
     if (!limb.boundaries.holds(q.position)) continue;
     const Boundary& b = limb.boundaries[q.position];
-    waiting += b.started ? static_cast<std::uint64_t>(std::max<long long>(0, b.last_start - b.next_start + 1)) : 1;
+    waiting += b.stage == 3 ? static_cast<std::uint64_t>(std::max<long long>(0, b.last_start - b.next_start + 1)) : 1;
   }
   ctx.stats.candidates_queued_max = std::max(ctx.stats.candidates_queued_max, waiting);
 }

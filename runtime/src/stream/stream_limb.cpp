@@ -44,21 +44,26 @@ void add_boundary(StreamLimbState& limb, int frame) {
   if (!limb.boundaries.empty() && limb.boundaries.back().frame >= frame) return;
   Boundary& b = limb.boundaries.push_back();
   b.frame = frame;
+  limb.boundary_since_crossing = true;
   if (limb.next_to_queue < limb.boundaries.first()) limb.next_to_queue = limb.boundaries.first();
   if (limb.next_to_evaluate < limb.boundaries.first()) limb.next_to_evaluate = limb.boundaries.first();
 }
 
 // local_minima() fed the smoothed speed of frame i (smoothing.h's LocalMinimaTracker). A minimum
 // below the threshold becomes a boundary; a speed reaching the gate from below starts a motion.
-void speed_minima_step(StreamContextState& ctx, StreamLimbState& limb, long long i) {
-  const StreamDefinition& def = *ctx.definition;
+void speed_minima_step(const StreamDefinition& def, StreamLimbState& limb, long long i) {
   const double v = limb.samples[i].smooth_speed;
   const long long minimum = limb.speed_minima.push(i, v);
   if (minimum >= 0 && limb.samples[minimum].smooth_speed < def.options.pruned_speed_threshold) {
     add_boundary(limb, static_cast<int>(minimum));
   }
   const bool above = v >= def.options.min_peak_speed;
-  if (above && !limb.above_gate) motion_started(ctx, static_cast<int>(&limb - ctx.limbs), static_cast<int>(i));
+  // A motion begins where the speed reaches the gate for the first time since the limb last
+  // came to a candidate boundary (later crossings before the next boundary are the same motion).
+  if (above && !limb.above_gate && limb.boundary_since_crossing) {
+    limb.crossings.push_back() = static_cast<int>(i);
+    limb.boundary_since_crossing = false;
+  }
   limb.above_gate = above;
 }
 
@@ -139,6 +144,9 @@ void limb_clear(StreamLimbState& limb, const StreamDefinition& def) {
   limb.decoded = -1;
   limb.finished = false;
   limb.above_gate = false;
+  limb.boundary_since_crossing = true;
+  limb.crossings.clear();
+  limb.limb_crossing = limb.body_crossing = 0;
   limb.motion = OpenMotion{};
 }
 
@@ -146,7 +154,7 @@ void limb_push(StreamContextState& ctx, StreamLimbState& limb, const LimbFrame& 
   const StreamDefinition& def = *ctx.definition;
   if (limb.frame_count == 0) add_boundary(limb, 0);  // a motion may start at the stream's first frame
   const long long first_new = speed_push(def, limb, frame, valid);
-  for (long long i = first_new; i < limb.smooth_count; ++i) speed_minima_step(ctx, limb, i);
+  for (long long i = first_new; i < limb.smooth_count; ++i) speed_minima_step(def, limb, i);
   queue_ready_boundaries(ctx, static_cast<int>(&limb - ctx.limbs), false);
 }
 
@@ -157,7 +165,7 @@ void pelvis_push(StreamContextState& ctx, const LimbFrame& frame, bool valid) {
 void limb_finish(StreamContextState& ctx, StreamLimbState& limb) {
   const StreamDefinition& def = *ctx.definition;
   const long long first_new = speed_finish(def, limb);
-  for (long long i = first_new; i < limb.smooth_count; ++i) speed_minima_step(ctx, limb, i);
+  for (long long i = first_new; i < limb.smooth_count; ++i) speed_minima_step(def, limb, i);
   // A candidate still waiting at the last frame is no minimum (local_minima()); the last frame
   // is a boundary (a motion may end there).
   limb.speed_minima = LocalMinimaTracker();

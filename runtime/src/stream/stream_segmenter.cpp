@@ -44,7 +44,7 @@ Status check_options(const StreamOptions& o, std::string* message) {
   if (!(o.min_peak_speed >= 0.0) || !std::isfinite(o.min_peak_speed)) return bad("min_peak_speed must be >= 0 body units/s");
   if (!(o.length_prior_s > 0.0) || !std::isfinite(o.length_prior_s)) return bad("length_prior_s must be > 0 s");
   if (o.commit_delay_frames < 0 || o.commit_delay_frames > 300) return bad("commit_delay_frames must be in [0, 300]");
-  if (o.candidates_per_push < 0) return bad("candidates_per_push must be >= 0 (0 = no limit)");
+  if (o.ranges_per_push < 0) return bad("ranges_per_push must be >= 0 (0 = no limit)");
   if (o.effort_window_frames < 0 || o.effort_window_frames > 60) return bad("effort_window_frames must be in [0, 60]");
   if (o.effort_after_frames < 0 || o.effort_after_frames > o.effort_window_frames)
     return bad("effort_after_frames must be in [0, effort_window_frames]");
@@ -245,6 +245,7 @@ Status StreamSegmenter::make_context(StreamContext& out) const {
     limb.samples.allocate(static_cast<std::size_t>(def.frame_capacity));
     limb.boundaries.allocate(static_cast<std::size_t>(def.boundary_capacity));
     limb.candidates.allocate(static_cast<std::size_t>(def.candidate_capacity));
+    limb.crossings.allocate(static_cast<std::size_t>(def.boundary_capacity));
     const Status d = limb.decoder.allocate(def.decoder_frames, def.candidate_capacity);
     if (d != Status::kOk) return d;
     bytes += limb.samples.capacity() * sizeof(LimbSample) + limb.boundaries.capacity() * sizeof(Boundary) +
@@ -346,13 +347,17 @@ void body_tick(StreamContextState& ctx, const RolePose& world, bool valid) {
   update_body_speed(ctx);
 }
 
-// The ticks that waited for the body scale, through the limbs; each one's candidates are scored
-// and decoded before the next (however long the warm-up, the rings never overflow).
+// The ticks that waited for the body scale, through the limbs. Their candidates wait in the
+// queue for the pushes' budgets, unless the warm-up is longer than the rings can hold: then
+// each tick's are scored and decoded before the next (one long push, once per stream).
 void replay_warm_up(StreamContextState& ctx, std::size_t count) {
+  const bool drain = count > static_cast<std::size_t>(ctx.definition->frame_capacity / 2);
   for (std::size_t k = 0; k < count; ++k) {
     body_tick(ctx, ctx.warm_world[k], ctx.warm_valid[k] != 0);
-    evaluate_queue(ctx, -1);
-    decode(ctx, false);
+    if (drain) {
+      evaluate_queue(ctx, -1);
+      decode(ctx, false);
+    }
   }
 }
 
@@ -403,9 +408,9 @@ void end_stream(StreamContextState& ctx) {
   clear_stream(ctx);
 }
 
-// The candidates this push may score (StreamOptions::candidates_per_push), then the decoders.
+// The candidates this push may score (StreamOptions::ranges_per_push), then the decoders.
 void work(StreamContextState& ctx) {
-  const int budget = ctx.definition->options.candidates_per_push;
+  const int budget = ctx.definition->options.ranges_per_push;
   evaluate_queue(ctx, budget > 0 ? budget : -1);
   decode(ctx, false);
 }

@@ -71,10 +71,14 @@ struct LimbSample {
 struct Boundary {
   int frame = 0;              // 30 Hz frame of the stream
   bool queued = false;        // in the evaluation queue
-  bool started = false;       // its evaluation began: the fields below are set
+  // Its evaluation, one step at a time (candidates_per_push): 0 not begun; 1 starts and window
+  // set, the bank prepared; 2 the Effort window before done; 3 the one after done: candidates.
+  int stage = 0;
+  bool usable = false;        // the window fits: its candidates can be evaluated
   long long next_start = 0;   // boundary position of the next start to evaluate
   long long last_start = -1;  // inclusive
   int w0 = 0, frames = 0;     // the feature window: stream frames [w0, w0 + frames)
+  int after_last = 0;         // the Effort window after: [frame + 1, after_last]
   // The Effort of the windows before and after it (NaN first output: none) and their change
   // C = |before - after|_1 (NaN when either is missing); set when its evaluation begins.
   float before[kEffortOutputCount] = {};
@@ -89,6 +93,7 @@ struct ScoredCandidate {
   float deviation = 0.f;
   float mean12[kEffortOutputCount] = {};
   double score = 0.0;    // pair score minus select_threshold
+  float confidence = 0.f;  // share of the candidates scored before it (and it) that it outscores
   bool eligible = false; // reaches min_peak_speed
 };
 
@@ -115,6 +120,15 @@ struct RunningStandardizer {
   }
   void add(const float* unshifted, long long warmup);
   std::size_t bytes() const { return 2 * (mean.capacity() * sizeof(double)) + 2 * standardizer.mean.capacity() * sizeof(float); }
+};
+
+// The shift ensemble of one range in progress (StreamOptions::ranges_per_push): its shifted
+// ranges' features are computed `next` onwards.
+struct EnsembleJob {
+  bool active = false;
+  int a = 0, b = 0;  // 30 Hz stream frames, inclusive
+  int next = 0;      // shift index
+  bool failed = false;
 };
 
 // A motion a track (a limb's decoder, or the body's) has announced with `started` and not yet
@@ -193,6 +207,12 @@ struct StreamLimbState {
   long long decoded = -1;      // frames closed in `decoder`
   bool finished = false;       // the stream's last frame is in (limb_finish)
   bool above_gate = false;     // the smoothed speed is at or above min_peak_speed
+  bool boundary_since_crossing = true;  // a boundary came after the last gate crossing
+  // Frames where the smoothed speed reached the gate from below, ascending; the decoders
+  // announce them (`started`) as they close those frames, so that events do not depend on
+  // when the work ran (ranges_per_push).
+  stream_detail::Window<int> crossings;
+  long long limb_crossing = 0, body_crossing = 0;  // the next for each decoder
   stream_detail::OpenMotion motion;  // the limb track's
 };
 
@@ -240,6 +260,7 @@ struct StreamContextState {
   std::vector<float> all_features;  // FeatureBank::feature_count() (evaluate_all_features)
   std::vector<float> outputs;       // shift_count x 12
   std::vector<float> net_scratch;   // shift_rows_scratch_size(model, 1)
+  stream_detail::EnsembleJob job;   // the range whose features are in progress
   // Candidates are standardised over candidates, the Effort windows over windows, as offline
   // (the windows' ensemble is a separate call there).
   stream_detail::RunningStandardizer candidate_inputs, window_inputs;
@@ -279,8 +300,9 @@ long long decided_frontier(const StreamDefinition& def, const StreamLimbState& l
 // Boundaries whose frames are all in go to the evaluation queue (all: at the stream's end).
 void queue_ready_boundaries(StreamContextState& ctx, int limb_index, bool all);
 
-// stream_ensemble.cpp: scores up to `budget` candidates of the queued boundaries (the first
-// first; budget < 0: all), into ctx.scored and the limbs' candidate windows.
+// stream_ensemble.cpp: works through the queued boundaries (the first first) for up to
+// `budget` shifted ranges (budget < 0: all), candidates scored into ctx.scored and the limbs'
+// candidate windows.
 void evaluate_queue(StreamContextState& ctx, long long budget);
 // Confidence of a score among the recent candidates', and recording one.
 float score_rank(const StreamContextState& ctx, double score);
@@ -290,8 +312,7 @@ void record_score(StreamContextState& ctx, double score);
 // the stream ended, everything is committed).
 void decode(StreamContextState& ctx, bool finishing);
 void decoders_clear(StreamContextState& ctx);
-// A limb's smoothed speed sample at frame `frame` reached the gate: `started` events.
-void motion_started(StreamContextState& ctx, int limb_index, int frame);
+// The decoders announce the gate crossings of the frames they close (stream_decoder.cpp).
 
 // stream_segmenter.cpp: queues an event (filled but for id, times and frames) spanning 30 Hz
 // stream frames [start, end].

@@ -1,15 +1,19 @@
-// The stream segmenter on a synthetic character with known motions: events where the motions
-// are, the same events whatever the input rate (30/60/90/120 Hz), robustness to bad input
-// (NaN joints, repeated / out-of-order timestamps, gaps, garbage), no allocation in push/poll
-// after warm-up (counted), contexts on several threads giving the events each gives alone, and
-// the streaming minima tracker against the offline decoder's definition. The online-vs-offline
-// comparison on real takes is tests/authoring/segmentation/stream_vs_offline_test.cpp.
+// The stream segmenter on a synthetic character with known motions: `ended` events where the
+// motions are, every motion started once and then ended or cancelled once, no two segments of
+// one stream overlapping, the same events whatever the input rate (30/60/90/120 Hz) and
+// whatever the work budget per push, robustness to bad input (NaN joints, repeated /
+// out-of-order timestamps, gaps, garbage), no allocation in push/poll after warm-up
+// (counted), contexts on several threads giving the events each gives alone, and the
+// streaming minima tracker against the offline decoder's definition. The online-vs-offline
+// comparison on real takes is tests/authoring/evaluation/stream_vs_offline_test.cpp.
 #include "labanseg/runtime/stream_segmenter.h"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "runtime/support/counting_allocator.h"
+#include "labanseg/runtime/boundary_detector.h"
 #include "labanseg/runtime/feature_bank.h"
 #include "labanseg/runtime/skeleton_presets.h"
 
@@ -295,8 +300,14 @@ std::vector<SegmentEvent> run(const StreamSegmenter& seg, StreamContext& ctx, co
   return all;
 }
 
-bool same_event(const SegmentEvent& a, const SegmentEvent& b) {
-  if (a.id != b.id || a.limb != b.limb || a.start_frame30 != b.start_frame30 || a.end_frame30 != b.end_frame30) return false;
+// The same decision: kind, stream, limb, span and numbers (not the ids, which count events of
+// every stream in the order they were queued).
+bool same_decision(const SegmentEvent& a, const SegmentEvent& b) {
+  if (a.kind != b.kind || a.stream != b.stream || a.limb != b.limb || a.start_frame30 != b.start_frame30 ||
+      a.end_frame30 != b.end_frame30) {
+    return false;
+  }
+  if (std::abs(a.score - b.score) > 1e-5f) return false;
   if (std::abs(a.deviation - b.deviation) > 1e-5f || std::abs(a.confidence - b.confidence) > 1e-6f) return false;
   for (int k = 0; k < kEffortOutputCount; ++k) {
     if (std::abs(a.effort[k] - b.effort[k]) > 1e-5f) return false;
@@ -304,9 +315,78 @@ bool same_event(const SegmentEvent& a, const SegmentEvent& b) {
   return true;
 }
 
+bool same_event(const SegmentEvent& a, const SegmentEvent& b) {
+  return a.id == b.id && a.motion == b.motion && same_decision(a, b);
+}
+
+// Each stream's events in order (the body's, then each limb's): what one decoder decided.
+std::vector<SegmentEvent> by_track(const std::vector<SegmentEvent>& events) {
+  std::vector<SegmentEvent> out;
+  for (int track = 0; track <= kLimbCount; ++track) {
+    for (const SegmentEvent& e : events) {
+      const int t = e.stream == SegmentStream::kBody ? 0 : 1 + static_cast<int>(e.limb);
+      if (t == track) out.push_back(e);
+    }
+  }
+  return out;
+}
+
+std::vector<SegmentEvent> of_kind(const std::vector<SegmentEvent>& events, SegmentEventKind kind, SegmentStream stream) {
+  std::vector<SegmentEvent> out;
+  for (const SegmentEvent& e : events) {
+    if (e.kind == kind && e.stream == stream) out.push_back(e);
+  }
+  return out;
+}
+
+// Every motion: one `started` first, then exactly one `ended` or `cancelled`, of the same
+// stream; no two `ended` segments of one limb stream, nor of the body stream, overlap (sharing
+// a boundary frame is allowed).
+void check_motions(const std::vector<SegmentEvent>& events) {
+  struct Seen {
+    int started = 0, closed = 0;
+    SegmentStream stream = SegmentStream::kBody;
+  };
+  std::vector<Seen> motions;
+  for (const SegmentEvent& e : events) {
+    REQUIRE(e.motion >= 1);
+    if (motions.size() < e.motion) motions.resize(e.motion);
+    Seen& m = motions[e.motion - 1];
+    if (e.kind == SegmentEventKind::kStarted) {
+      CHECK(m.started == 0);
+      ++m.started;
+      m.stream = e.stream;
+    } else {
+      CHECK(m.started == 1);  // the start came first
+      CHECK(m.closed == 0);
+      CHECK(m.stream == e.stream);
+      ++m.closed;
+    }
+  }
+  for (const Seen& m : motions) {
+    CHECK(m.started == 1);
+    CHECK(m.closed == 1);
+  }
+  std::vector<std::pair<long long, long long>> spans[kLimbCount + 1];
+  for (const SegmentEvent& e : events) {
+    if (e.kind != SegmentEventKind::kEnded) continue;
+    spans[e.stream == SegmentStream::kBody ? kLimbCount : static_cast<int>(e.limb)].push_back({e.start_frame30, e.end_frame30});
+  }
+  for (auto& v : spans) {
+    std::sort(v.begin(), v.end());
+    for (std::size_t k = 1; k < v.size(); ++k) CHECK(v[k].first >= v[k - 1].second);
+  }
+}
+
 void check_event_sane(const SegmentEvent& e, double min_latency_s) {
   CHECK(std::isfinite(e.start_s));
+  CHECK(std::isfinite(e.latency_s));
+  if (e.kind != SegmentEventKind::kEnded) {
+    CHECK(e.end_s >= e.start_s);
+    return;
+  }
   CHECK(e.end_s > e.start_s);
+  CHECK(e.score > 0.f);
   const long long len = e.end_frame30 - e.start_frame30 + 1;
   CHECK(len >= 20);
   CHECK(len <= 100);
@@ -356,49 +436,109 @@ TEST_CASE("stream segmenter: create() refuses what it cannot run, with one-line 
   REQUIRE(StreamSegmenter::create(test_model(), mapped, {}, seg, &message) == Status::kOk);
   CHECK(seg.roles().joint[static_cast<int>(JointRole::kHead)][0] == 0);
   CHECK(seg.roles().joint[static_cast<int>(JointRole::kRightWrist)][0] == 8);
-  CHECK(seg.limb_count() == 2);
-  // 6 (R, sigma 2) + max(5 + 2, 5 + 2) = 13 frames.
-  CHECK(seg.minimum_latency_frames() == 13);
+  CHECK(seg.limb_count() == 4);  // the legs are mapped: arms and legs (StreamOptions::limbs = 0)
+  // max(Rs 5 + 2, s 5 + 2 + effort_after_frames 0) + commit_delay_frames 3 = 10 frames.
+  CHECK(seg.minimum_latency_frames() == 10);
+  options = {};
+  options.effort_after_frames = options.effort_window_frames + 1;
+  CHECK(StreamSegmenter::create(test_model(), skeleton(30), options, seg, &message) == Status::kInvalidArgument);
+  CHECK(message.find("effort_after_frames") != std::string::npos);
+  options = {};
+  options.limb_streams = options.body_stream = false;
+  CHECK(StreamSegmenter::create(test_model(), skeleton(30), options, seg, &message) == Status::kInvalidArgument);
   StreamContext ctx;
   const float frame[kJoints * 3] = {};
   CHECK(seg.push(ctx, Span<const float>(frame, kJoints * 3), 0.0) == Status::kInvalidArgument);  // no context
 }
 
-TEST_CASE("stream segmenter: events lie on the scripted motions, arrive in order, hold no NaN") {
+TEST_CASE("stream segmenter: ended events lie on the scripted motions, each motion is decided once") {
   const StreamSegmenter seg = make_segmenter(30.0);
   StreamContext ctx;
   REQUIRE(seg.make_context(ctx) == Status::kOk);
   const Character c = make_character(7);
   const std::vector<SegmentEvent> events = run(seg, ctx, c, 30.0);
   const StreamStats& st = ctx.stats();
-  MESSAGE(events.size() << " events, " << st.candidates_evaluated << " candidates, "
+  const std::vector<SegmentEvent> body = of_kind(events, SegmentEventKind::kEnded, SegmentStream::kBody);
+  const std::vector<SegmentEvent> limbs = of_kind(events, SegmentEventKind::kEnded, SegmentStream::kLimb);
+  MESSAGE(events.size() << " events (" << body.size() << " body ended, " << limbs.size() << " limb ended, "
+                        << st.motions_cancelled << " cancelled), " << st.candidates_evaluated << " candidates, "
                         << ctx.memory_bytes() / 1024 << " KiB context");
-  REQUIRE(events.size() >= 6);
+  if (std::getenv("STREAM_EVENTS") != nullptr) {
+    for (const SegmentEvent& e : events) {
+      std::printf("%s %s %s motion %u [%lld, %lld] at %.2f score %.2f\n", e.stream == SegmentStream::kBody ? "body" : "limb",
+                  limb_name(e.limb), segment_event_kind_name(e.kind), e.motion, e.start_frame30, e.end_frame30,
+                  e.confirmed_s * 30, e.score);
+    }
+    for (const Move& m : c.right.moves) std::printf("right move %.0f-%.0f\n", m.t0 * 30, m.t1 * 30);
+  }
+  REQUIRE(body.size() >= 6);
+  REQUIRE(limbs.size() >= body.size());
   CHECK(st.events_confirmed == events.size());
+  CHECK(st.motions_ended == body.size() + limbs.size());
   CHECK(st.frames30 == static_cast<std::uint64_t>(c.duration_s * 30.0));
   CHECK(st.invalid_frames == 0);
   CHECK(st.candidates_skipped == 0);
+  check_motions(events);
   const double min_latency = seg.minimum_latency_frames() / 30.0;
   int near_truth = 0;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const SegmentEvent& e = events[i];
     CAPTURE(i);
-    check_event_sane(e, min_latency);
     CHECK(e.id == i + 1);
     if (i > 0) CHECK(e.confirmed_s >= events[i - 1].confirmed_s);
-    // A boundary of the event near a boundary of a scripted move of its arm (speed minima sit
-    // at move boundaries and in holds).
-    const ArmScript& arm = e.limb == Limb::kLeftArm ? c.left : c.right;
-    double best = 1e9;
-    for (const Move& m : arm.moves) {
-      for (double b : {m.t0, m.t1}) best = std::min({best, std::abs(e.start_s - b), std::abs(e.end_s - b)});
+    if (e.kind != SegmentEventKind::kEnded) {
+      check_event_sane(e, 0.0);
+      continue;
     }
-    if (best <= 0.2) ++near_truth;
+    // The scripted legs do not move: every segment is an arm's.
+    CHECK((e.limb == Limb::kLeftArm || e.limb == Limb::kRightArm));
+    check_event_sane(e, e.stream == SegmentStream::kBody ? min_latency : min_latency);
+    if (e.stream != SegmentStream::kLimb) continue;
+    // Both boundaries of a limb segment in the arm's pauses (speed minima sit at move edges and
+    // in holds), not inside a scripted move (0.15 s in from its edges).
+    const ArmScript& arm = e.limb == Limb::kLeftArm ? c.left : c.right;
+    auto in_pause = [&](double t) {
+      for (const Move& m : arm.moves) {
+        if (t > m.t0 + 0.15 && t < m.t1 - 0.15) return false;
+      }
+      return true;
+    };
+    if (in_pause(e.start_s) && in_pause(e.end_s)) ++near_truth;
   }
-  CHECK(near_truth >= static_cast<int>(events.size() * 8 / 10));
+  MESSAGE(near_truth << " of " << limbs.size() << " limb segments start and end in the arm's pauses");
+  CHECK(near_truth >= static_cast<int>(limbs.size() * 8 / 10));
 }
 
-TEST_CASE("stream segmenter: 30, 60, 90 and 120 Hz input give the same events") {
+TEST_CASE("stream segmenter: the work budget per push moves when events come, never what they say") {
+  const Character c = make_character(11, 30.0);
+  std::vector<SegmentEvent> reference;
+  for (int budget : {0, 1, 40, 80, 1000}) {
+    CAPTURE(budget);
+    StreamOptions options;
+    options.ranges_per_push = budget;
+    const StreamSegmenter seg = make_segmenter(60.0, options);
+    StreamContext ctx;
+    REQUIRE(seg.make_context(ctx) == Status::kOk);
+    const std::vector<SegmentEvent> all = run(seg, ctx, c, 60.0);
+    check_motions(all);
+    const std::vector<SegmentEvent> events = by_track(all);
+    CHECK(ctx.stats().candidates_skipped == 0);
+    if (budget == 1) CHECK(ctx.stats().catch_ups > 0);  // one range a push cannot keep up
+    if (budget == 0) {
+      reference = events;
+      REQUIRE(reference.size() >= 6);
+      continue;
+    }
+    REQUIRE(events.size() == reference.size());
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      CAPTURE(i);
+      CHECK(same_decision(events[i], reference[i]));
+      CHECK(events[i].confirmed_s >= reference[i].confirmed_s - 1e-9);
+    }
+  }
+}
+
+TEST_CASE("stream segmenter: 30, 60, 90 and 120 Hz input give the same decisions") {
   const Character c = make_character(9, 30.0);
   std::vector<SegmentEvent> reference;
   for (double fps : {30.0, 60.0, 90.0, 120.0}) {
@@ -406,7 +546,7 @@ TEST_CASE("stream segmenter: 30, 60, 90 and 120 Hz input give the same events") 
     const StreamSegmenter seg = make_segmenter(fps);
     StreamContext ctx;
     REQUIRE(seg.make_context(ctx) == Status::kOk);
-    const std::vector<SegmentEvent> events = run(seg, ctx, c, fps);
+    const std::vector<SegmentEvent> events = by_track(run(seg, ctx, c, fps));
     CHECK(ctx.stats().frames30 == 900);
     CHECK(ctx.stats().dropped_frames == 0);
     if (fps == 30.0) {
@@ -417,11 +557,8 @@ TEST_CASE("stream segmenter: 30, 60, 90 and 120 Hz input give the same events") 
     REQUIRE(events.size() == reference.size());
     for (std::size_t i = 0; i < events.size(); ++i) {
       CAPTURE(i);
-      CHECK(same_event(events[i], reference[i]));
+      CHECK(same_decision(events[i], reference[i]));
       CHECK(events[i].end_native_frame == std::llround(events[i].end_s * fps));
-      // The event is confirmed at the first input frame at or after the 30 Hz frame that decides
-      // it: never later than one input frame after the 30 Hz input's confirmation.
-      CHECK(events[i].confirmed_s <= reference[i].confirmed_s + 1e-9);
     }
   }
 }
@@ -461,7 +598,8 @@ TEST_CASE("stream segmenter: bad joints, odd timestamps, gaps and garbage are co
     CHECK(st.dropped_frames == 6);
     CHECK(st.stream_restarts == 0);
     CHECK(st.frames30 == 900);
-    CHECK(events.size() >= 3);
+    CHECK(of_kind(events, SegmentEventKind::kEnded, SegmentStream::kBody).size() >= 3);
+    check_motions(events);
   }
 
   SUBCASE("a gap longer than max_gap_s ends the stream and starts another") {
@@ -477,6 +615,7 @@ TEST_CASE("stream segmenter: bad joints, odd timestamps, gaps and garbage are co
     drain(ctx);
     CHECK(ctx.stats().stream_restarts == 1);
     REQUIRE(events.size() >= 2);
+    check_motions(events);
     bool after_gap = false;
     for (const SegmentEvent& e : events) {
       // Nothing spans the gap [15 s, 17 s).
@@ -520,6 +659,7 @@ TEST_CASE("stream segmenter: bad joints, odd timestamps, gaps and garbage are co
     CHECK(st.invalid_frames > 0);
     CHECK(st.events_suppressed == 0);
     for (const SegmentEvent& e : events) check_event_sane(e, 0.0);
+    check_motions(events);
   }
 }
 
@@ -554,6 +694,7 @@ TEST_CASE("stream segmenter: push, poll and finish do not allocate after warm-up
     CAPTURE(per_group);
     StreamOptions options;
     options.limbs = 4;
+    options.effort_after_frames = options.effort_window_frames;  // every window evaluated
     StreamSegmenter seg;
     std::string message;
     REQUIRE_MESSAGE(StreamSegmenter::create(per_group ? per_group_model() : test_model(), skeleton(120.0), options,
@@ -809,7 +950,9 @@ std::vector<SegmentEvent> run_naming(const LiveNaming& naming, const Character& 
   s.native_fps = 30.0;
   StreamSegmenter seg;
   std::string message;
-  REQUIRE_MESSAGE(StreamSegmenter::create(test_model(), s, {}, seg, &message) == Status::kOk, message);
+  StreamOptions arms;  // the sources without legs (OpenXR upper body) and the reference alike
+  arms.limbs = 2;
+  REQUIRE_MESSAGE(StreamSegmenter::create(test_model(), s, arms, seg, &message) == Status::kOk, message);
   StreamContext ctx;
   REQUIRE(seg.make_context(ctx) == Status::kOk);
   std::vector<SegmentEvent> all;
@@ -845,6 +988,7 @@ TEST_CASE("live skeletons: positions only, under each source's naming, give the 
     const std::vector<SegmentEvent> got = run_naming(live, c);
     const std::vector<SegmentEvent> want = run_naming(reference_naming(live), c);
     REQUIRE(want.size() >= 3);
+    check_motions(got);
     REQUIRE(got.size() == want.size());
     for (std::size_t e = 0; e < got.size(); ++e) {
       CAPTURE(e);

@@ -23,9 +23,11 @@
 // method's kind (interval_decoder.h, the same code): one per limb and one over all limbs (the
 // body stream, what `labanseg segment` outputs). A decoder commits the segments of its current
 // best set that end commit_delay_frames before its frontier; an `ended` event reports each once,
-// and later segments cannot overlap it. `started` comes when a limb's smoothed speed first
-// reaches min_peak_speed after a boundary; `cancelled` when that activity ended
-// (commit_delay_frames past the limb's next boundary) with no segment on the best set covering it.
+// and later segments cannot overlap it. `started` comes when a decoder reaches the frame where a
+// limb's smoothed speed first reached min_peak_speed (since the last boundary); its `ended` is
+// the committed segment holding that frame; `cancelled` comes when a committed segment starts
+// after that frame, or when no segment can hold it any more (a longest segment later). Every
+// event depends on the frames only, not on when the work ran.
 //
 // Latency. A candidate ending at b is scored max(Rs + 2, s + 2) 30 Hz frames after b (Rs = the
 // speed smoothing radius, 5 at 0.05 s; s = the model's max shift: 7 frames with the shipped
@@ -116,11 +118,15 @@ struct StreamOptions {
   // to this many 30 Hz frames after it is scored, and never revised. 0 = at once; larger waits
   // for later candidates that might replace it (closer to offline, later events).
   int commit_delay_frames = 3;
-  // Work per push: 0 evaluates every candidate that became ready in the push that made it
-  // ready; N > 0 at most N candidates a push (the rest wait in a queue for the next pushes), so
-  // that no push carries a whole boundary's candidates. The events are the same either way;
-  // only their timing moves.
-  int candidates_per_push = 0;
+  // Work per push, in shifted ranges (a candidate or an Effort window is (2s + 1)^2 of them:
+  // 121 with the shipped model, ~8 us each here): 0 = everything that became ready in the push
+  // that made it ready; N > 0 = at most about N ranges a push (preparing a window's features
+  // counts a range per 4 frames), the rest wait in a queue for the next pushes, so that no
+  // push carries a whole boundary's candidates. The events are the same either way; only when
+  // they come moves. The load a push must average: ~50 ranges at 30 Hz input, ~13 at 120 Hz,
+  // four limbs. A queue that falls behind so far that a waiting boundary's frames would leave
+  // the ring finishes that boundary at once, whatever the budget (stats().catch_ups).
+  int ranges_per_push = 80;
   bool limb_streams = true;                // per-limb decoders (SegmentStream::kLimb)
   bool body_stream = true;                 // the body decoder (SegmentStream::kBody)
   int running_warmup_candidates = 16;      // kRunning: training stats until this many candidates
@@ -145,7 +151,8 @@ struct StreamStats {
   std::uint64_t stream_restarts = 0;      // gaps > max_gap_s or clock restarts: stream ended, restarted
   std::uint64_t candidates_evaluated = 0; // candidate segments through the shift ensemble
   std::uint64_t candidates_skipped = 0;   // candidates whose frames had left the ring buffer
-  std::uint64_t candidates_queued_max = 0;  // most candidates waiting at once (candidates_per_push)
+  std::uint64_t candidates_queued_max = 0;  // most candidates waiting at once (ranges_per_push)
+  std::uint64_t catch_ups = 0;            // boundaries finished past the budget: the queue fell behind
   std::uint64_t events_confirmed = 0;     // events queued (all kinds)
   std::uint64_t events_dropped = 0;       // queued while the event queue was full (oldest lost)
   std::uint64_t events_suppressed = 0;    // events that would have held a non-finite number
