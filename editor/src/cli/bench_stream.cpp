@@ -116,9 +116,9 @@ void bench_stream(const std::function<bool(const char*)>& wanted, const std::str
     return runs[1];
   };
   // All at once (each push scores what it made ready) and spread (the default budget of
-  // StreamOptions::ranges_per_push a push).
+  // StreamOptions::ranges_per_second).
   StreamOptions at_once;
-  at_once.ranges_per_push = 0;
+  at_once.ranges_per_second = 0.0;
   const StreamOptions spread;
   const Take sample_take = load_take(sample);
   report("30hz", best_of(sample_take, at_once), true);

@@ -46,7 +46,7 @@ const Command kCommands[] = {
      1},
     {"stream-eval", labanseg::cli::run_stream_eval,
      "stream-eval TAKE... [--truth CSV] | stream-eval --suite FILE [--source NAME]  [--model MODEL] [--params FILE] [--commit-delay N]\n"
-     "                   [--candidates-per-push N] [--tolerance S]   the runtime stream's events against offline lma (docs/runtime.md)"},
+     "                   [--ranges-per-second N] [--effort-after N] [--tolerance S]   the runtime stream's events against offline lma (docs/runtime.md)"},
 };
 
 void print_help() {

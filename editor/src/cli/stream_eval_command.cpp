@@ -38,7 +38,7 @@ void print_take(const StreamTakeFigures& f) {
 
 int run_stream_eval(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--list", "--offline-moments"});
-  args.allow_only({"--suite", "--source", "--truth", "--model", "--params", "--commit-delay", "--ranges-per-push",
+  args.allow_only({"--suite", "--source", "--truth", "--model", "--params", "--commit-delay", "--ranges-per-second",
                    "--tolerance", "--list", "--offline-moments", "--effort-after", "--scale-frames", "--warmup"});
   const EffortModel model = read_effort_model_file(effort_model_path(args.value("--model")));
   const SegmentationMethod* lma = shared_method("lma");
@@ -47,7 +47,7 @@ int run_stream_eval(int argc, char** argv) {
   const MethodParams params = resolve_params(*lma, overrides);
   StreamOptions options = stream_options_for_lma(params);
   options.commit_delay_frames = static_cast<int>(args.integer("--commit-delay", options.commit_delay_frames));
-  options.ranges_per_push = static_cast<int>(args.integer("--ranges-per-push", options.ranges_per_push));
+  options.ranges_per_second = args.number("--ranges-per-second", options.ranges_per_second);
   options.effort_after_frames = static_cast<int>(args.integer("--effort-after", options.effort_after_frames));
   options.scale_frames = static_cast<int>(args.integer("--scale-frames", options.scale_frames));
   options.running_warmup_candidates = static_cast<int>(args.integer("--warmup", options.running_warmup_candidates));
@@ -66,10 +66,10 @@ int run_stream_eval(int argc, char** argv) {
     if (args.positional().empty()) throw UsageError{"give TAKE... or --suite FILE"};
     for (const std::string& path : args.positional()) takes.push_back(load_eval_take(path, args.value("--truth", "")));
   }
-  std::printf("stream: commit delay %d frames, Effort windows %d before / %d after, ranges per push %d; offline: lma "
+  std::printf("stream: commit delay %d frames, Effort windows %d before / %d after, ranges per second %.0f; offline: lma "
               "with the same parameters\n",
               options.commit_delay_frames, options.effort_window_frames, options.effort_after_frames,
-              options.ranges_per_push);
+              options.ranges_per_second);
   int offline = 0, ended = 0, matched = 0, overlaps = 0, spans = 0;
   double sim_offline = 0.0, sim_stream = 0.0;
   std::vector<double> latencies;

@@ -152,13 +152,14 @@ bool prepare_window(StreamContextState& ctx, int limb_index, const Boundary& end
 // The mean Effort of the window [first, last] into `out` (NaN first output when it is shorter
 // than the shortest window, or the ensemble refused it): lma_segmenter.cpp's boundary_effort().
 // Resumable: false while its ranges are not all in (budget spent).
-bool window_effort(StreamContextState& ctx, const Boundary& end, int first, int last, float* out, long long& budget) {
+bool window_effort(StreamContextState& ctx, RunningStandardizer& inputs, const Boundary& end, int first, int last,
+                   float* out, long long& budget) {
   out[0] = std::nanf("");
   if (last - first + 1 < ctx.definition->effort_shortest) return true;
   if (!job_ranges(ctx, end.w0, first, last, budget)) return false;
   ScoredCandidate w;
   float agreement = 0.f;
-  if (job_finish(ctx, ctx.window_inputs, w, agreement)) std::copy(w.mean12, w.mean12 + kEffortOutputCount, out);
+  if (job_finish(ctx, inputs, w, agreement)) std::copy(w.mean12, w.mean12 + kEffortOutputCount, out);
   return true;
 }
 
@@ -223,14 +224,14 @@ bool boundary_work(StreamContextState& ctx, const QueuedBoundary& q, long long& 
     const int before0 = std::max(0, end.frame - def.effort_window);
     if (windows && std::max(0, before0 - def.feature_lag) >= end.w0) {
       if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
-      if (!window_effort(ctx, end, before0, end.frame - 1, end.before, budget)) return false;
+      if (!window_effort(ctx, ctx.window_inputs, end, before0, end.frame - 1, end.before, budget)) return false;
     }
     end.stage = 2;
   }
   if (end.stage == 2) {
     if (windows && def.effort_after > 0) {
       if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
-      if (!window_effort(ctx, end, end.frame + 1, end.after_last, end.after, budget)) return false;
+      if (!window_effort(ctx, ctx.window_inputs, end, end.frame + 1, end.after_last, end.after, budget)) return false;
     }
     end.change = effort_change_point(end.before, end.after);
     end.stage = 3;
@@ -264,7 +265,7 @@ bool boundary_work(StreamContextState& ctx, const QueuedBoundary& q, long long& 
 
 }  // namespace
 
-void evaluate_queue(StreamContextState& ctx, long long budget) {
+void evaluate_queue(StreamContextState& ctx, long long& budget) {
   while (!ctx.queue.empty() && budget != 0) {
     const QueuedBoundary q = ctx.queue[ctx.queue.first()];
     StreamLimbState& limb = ctx.limbs[q.limb_index];
@@ -275,10 +276,11 @@ void evaluate_queue(StreamContextState& ctx, long long budget) {
     // Catching up: a boundary whose frames are about to leave the ring is finished now, whatever
     // the budget (the queue fell behind: the input brings more candidates than the budget).
     const StreamDefinition& def = *ctx.definition;
-    const long long earliest = static_cast<long long>(limb.boundaries[q.position].frame) - kMaxSegmentFrames -
-                               def.effort_window - def.feature_lag;
+    const long long earliest = std::max<long long>(0, static_cast<long long>(limb.boundaries[q.position].frame) -
+                                                          kMaxSegmentFrames - def.effort_window - def.feature_lag);
+    const long long frames_left = earliest - (limb.frame_count - static_cast<long long>(limb.samples.capacity()));
     long long unlimited = -1;
-    const bool catch_up = budget >= 0 && earliest - limb.samples.first() < def.max_ticks_per_push + 2;
+    const bool catch_up = budget >= 0 && frames_left < def.max_ticks_per_push + 2;
     if (catch_up) ++ctx.stats.catch_ups;
     if (!boundary_work(ctx, q, catch_up ? unlimited : budget)) break;  // the budget ran out inside it
     ctx.queue.pop_front();

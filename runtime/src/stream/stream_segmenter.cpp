@@ -44,7 +44,8 @@ Status check_options(const StreamOptions& o, std::string* message) {
   if (!(o.min_peak_speed >= 0.0) || !std::isfinite(o.min_peak_speed)) return bad("min_peak_speed must be >= 0 body units/s");
   if (!(o.length_prior_s > 0.0) || !std::isfinite(o.length_prior_s)) return bad("length_prior_s must be > 0 s");
   if (o.commit_delay_frames < 0 || o.commit_delay_frames > 300) return bad("commit_delay_frames must be in [0, 300]");
-  if (o.ranges_per_push < 0) return bad("ranges_per_push must be >= 0 (0 = no limit)");
+  if (!(o.ranges_per_second >= 0.0) || !std::isfinite(o.ranges_per_second))
+    return bad("ranges_per_second must be >= 0 (0 = no budget)");
   if (o.effort_window_frames < 0 || o.effort_window_frames > 60) return bad("effort_window_frames must be in [0, 60]");
   if (o.effort_after_frames < 0 || o.effort_after_frames > o.effort_window_frames)
     return bad("effort_after_frames must be in [0, effort_window_frames]");
@@ -274,6 +275,7 @@ Status StreamSegmenter::make_context(StreamContext& out) const {
   const Status z = ctx->candidate_inputs.reset(*def.model);
   if (z != Status::kOk) return z;
   (void)ctx->window_inputs.reset(*def.model);
+  bytes += ctx->candidate_inputs.bytes() + ctx->window_inputs.bytes();
   // Warm the feature bank on the longest window so that later prepares reuse its storage.
   for (LimbFrame& f : ctx->window) f = LimbFrame{{0.f, 0.f, 0.f}, {0.f, -1.f, 0.f}, {0.f, -2.f, 0.f}, {0.f, 1.f, 0.f}, {0.f, -3.f, 0.f}};
   const Status warm = ctx->bank.prepare(Span<const LimbFrame>(ctx->window), def.max_shift);
@@ -281,7 +283,7 @@ Status StreamSegmenter::make_context(StreamContext& out) const {
   std::vector<float> probe(def.features.size());
   (void)ctx->bank.evaluate_selected(0, 1, Span<const int>(def.features.data(), def.features.size()), Span<float>(probe));
   bytes += bytes_of(ctx->window) + bytes_of(ctx->rows) + bytes_of(ctx->all_features) + bytes_of(ctx->outputs) + bytes_of(ctx->net_scratch) +
-           ctx->candidate_inputs.bytes() + ctx->window_inputs.bytes() +
+
            static_cast<std::size_t>(def.window_frames + 2 * def.max_shift) * 12 * 1024;  // the bank, about
   ctx->confidence_sorted.resize(static_cast<std::size_t>(def.options.confidence_window));
   ctx->confidence_arrivals.allocate(static_cast<std::size_t>(def.options.confidence_window));
@@ -355,7 +357,8 @@ void replay_warm_up(StreamContextState& ctx, std::size_t count) {
   for (std::size_t k = 0; k < count; ++k) {
     body_tick(ctx, ctx.warm_world[k], ctx.warm_valid[k] != 0);
     if (drain) {
-      evaluate_queue(ctx, -1);
+      long long all = -1;
+      evaluate_queue(ctx, all);
       decode(ctx, false);
     }
   }
@@ -402,16 +405,27 @@ void end_stream(StreamContextState& ctx) {
     for (int i = 0; i < def.limb_count; ++i) limb_finish(ctx, ctx.limbs[i]);
     pelvis_finish(ctx);
     update_body_speed(ctx);
-    evaluate_queue(ctx, -1);
+    long long all = -1;
+    evaluate_queue(ctx, all);
     decode(ctx, true);
   }
   clear_stream(ctx);
 }
 
-// The candidates this push may score (StreamOptions::ranges_per_push), then the decoders.
-void work(StreamContextState& ctx) {
-  const int budget = ctx.definition->options.ranges_per_push;
-  evaluate_queue(ctx, budget > 0 ? budget : -1);
+// The ranges this push may compute (StreamOptions::ranges_per_second over the time since the
+// previous push, `dt` s; what a push leaves unspent is not kept), then the decoders.
+void work(StreamContextState& ctx, double dt) {
+  const double rate = ctx.definition->options.ranges_per_second;
+  if (rate <= 0.0) {
+    long long all = -1;
+    evaluate_queue(ctx, all);
+  } else {
+    ctx.budget = std::min(ctx.budget, 1.0) + rate * dt;  // a fraction carries, so 1 range a push adds up
+    const long long whole = static_cast<long long>(ctx.budget);
+    long long left = whole;
+    evaluate_queue(ctx, left);
+    ctx.budget -= static_cast<double>(whole - left);
+  }
   decode(ctx, false);
 }
 
@@ -483,6 +497,8 @@ Status StreamSegmenter::push(StreamContext& context, Span<const float> joint_xyz
     ctx.held_world = pose;
     ctx.have_held = true;
   }
+  // Seconds since the previous accepted push (the work budget's share), 0 for a stream's first.
+  const double since = ctx.active ? std::min(std::max(0.0, timestamp_s - ctx.last_s), def.options.max_gap_s) : 0.0;
   if (!ctx.active) start_stream(ctx, timestamp_s);
   ctx.last_s = timestamp_s;
   ++stats.frames_accepted;
@@ -492,7 +508,7 @@ Status StreamSegmenter::push(StreamContext& context, Span<const float> joint_xyz
   const bool tick_valid = valid && ctx.previous_valid;
   ctx.previous_valid = valid;
   for (int k = 0; k < n; ++k) tick(ctx, ctx.ticks[static_cast<std::size_t>(k)], tick_valid);
-  work(ctx);
+  work(ctx, since);
   return Status::kOk;
 }
 

@@ -122,7 +122,7 @@ struct RunningStandardizer {
   std::size_t bytes() const { return 2 * (mean.capacity() * sizeof(double)) + 2 * standardizer.mean.capacity() * sizeof(float); }
 };
 
-// The shift ensemble of one range in progress (StreamOptions::ranges_per_push): its shifted
+// The shift ensemble of one range in progress (StreamOptions::ranges_per_second): its shifted
 // ranges' features are computed `next` onwards.
 struct EnsembleJob {
   bool active = false;
@@ -210,7 +210,7 @@ struct StreamLimbState {
   bool boundary_since_crossing = true;  // a boundary came after the last gate crossing
   // Frames where the smoothed speed reached the gate from below, ascending; the decoders
   // announce them (`started`) as they close those frames, so that events do not depend on
-  // when the work ran (ranges_per_push).
+  // when the work ran (ranges_per_second).
   stream_detail::Window<int> crossings;
   long long limb_crossing = 0, body_crossing = 0;  // the next for each decoder
   stream_detail::OpenMotion motion;  // the limb track's
@@ -228,6 +228,7 @@ struct StreamContextState {
   bool active = false;
   double stream_t0 = 0.0;     // its first timestamp: 30 Hz tick k is at stream_t0 + k / 30
   double last_s = 0.0;        // last accepted timestamp
+  double budget = 0.0;        // shifted ranges this push may compute (ranges_per_second x dt), carried
   long long tick_count = 0;   // 30 Hz ticks the resampler produced in this stream
   long long tick_base = 0;    // tick of the limbs' frame 0 (ticks lost while fixing the scale)
   PoseResampler resampler;
@@ -261,9 +262,12 @@ struct StreamContextState {
   std::vector<float> outputs;       // shift_count x 12
   std::vector<float> net_scratch;   // shift_rows_scratch_size(model, 1)
   stream_detail::EnsembleJob job;   // the range whose features are in progress
-  // Candidates are standardised over candidates, the Effort windows over windows, as offline
-  // (the windows' ensemble is a separate call there).
+  // The nets' input standardisation: candidates over candidates, Effort windows over windows
+  // (a separate ensemble call offline). One running estimate over every limb's: offline runs
+  // each limb's ensemble alone, but per-limb running estimates start too noisy (measured in
+  // docs/runtime.md: PERFORM chains 59.0 % of offline segments matched, 70.5 % pooled).
   stream_detail::RunningStandardizer candidate_inputs, window_inputs;
+
 
   // Scoring and decoding.
   PairTermMoments moments;                               // every limb's candidates
@@ -301,9 +305,9 @@ long long decided_frontier(const StreamDefinition& def, const StreamLimbState& l
 void queue_ready_boundaries(StreamContextState& ctx, int limb_index, bool all);
 
 // stream_ensemble.cpp: works through the queued boundaries (the first first) for up to
-// `budget` shifted ranges (budget < 0: all), candidates scored into ctx.scored and the limbs'
-// candidate windows.
-void evaluate_queue(StreamContextState& ctx, long long budget);
+// `budget` shifted ranges (budget < 0: all; what is left of it on return), candidates scored
+// into ctx.scored and the limbs' candidate windows.
+void evaluate_queue(StreamContextState& ctx, long long& budget);
 // Confidence of a score among the recent candidates', and recording one.
 float score_rank(const StreamContextState& ctx, double score);
 void record_score(StreamContextState& ctx, double score);

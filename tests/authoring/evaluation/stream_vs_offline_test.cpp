@@ -112,11 +112,6 @@ BodyTracks with_stream_scale(BodyTracks tracks) {
   return tracks;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 SegmentationInput input_of(const Take& take, const BodyTracks& tracks, const EffortModel& model) {
   SegmentationInput input;

@@ -512,10 +512,10 @@ TEST_CASE("stream segmenter: ended events lie on the scripted motions, each moti
 TEST_CASE("stream segmenter: the work budget per push moves when events come, never what they say") {
   const Character c = make_character(11, 30.0);
   std::vector<SegmentEvent> reference;
-  for (int budget : {0, 1, 40, 80, 1000}) {
+  for (double budget : {0.0, 120.0, 4800.0, 9600.0, 100000.0}) {  // ranges per second; 120: 2 a push at 60 Hz
     CAPTURE(budget);
     StreamOptions options;
-    options.ranges_per_push = budget;
+    options.ranges_per_second = budget;
     const StreamSegmenter seg = make_segmenter(60.0, options);
     StreamContext ctx;
     REQUIRE(seg.make_context(ctx) == Status::kOk);
@@ -523,8 +523,8 @@ TEST_CASE("stream segmenter: the work budget per push moves when events come, ne
     check_motions(all);
     const std::vector<SegmentEvent> events = by_track(all);
     CHECK(ctx.stats().candidates_skipped == 0);
-    if (budget == 1) CHECK(ctx.stats().catch_ups > 0);  // one range a push cannot keep up
-    if (budget == 0) {
+    if (budget == 120.0) CHECK(ctx.stats().catch_ups > 0);  // one range a push cannot keep up
+    if (budget == 0.0) {
       reference = events;
       REQUIRE(reference.size() >= 6);
       continue;

@@ -118,15 +118,17 @@ struct StreamOptions {
   // to this many 30 Hz frames after it is scored, and never revised. 0 = at once; larger waits
   // for later candidates that might replace it (closer to offline, later events).
   int commit_delay_frames = 3;
-  // Work per push, in shifted ranges (a candidate or an Effort window is (2s + 1)^2 of them:
-  // 121 with the shipped model, ~8 us each here): 0 = everything that became ready in the push
-  // that made it ready; N > 0 = at most about N ranges a push (preparing a window's features
-  // counts a range per 4 frames), the rest wait in a queue for the next pushes, so that no
-  // push carries a whole boundary's candidates. The events are the same either way; only when
-  // they come moves. The load a push must average: ~50 ranges at 30 Hz input, ~13 at 120 Hz,
-  // four limbs. A queue that falls behind so far that a waiting boundary's frames would leave
-  // the ring finishes that boundary at once, whatever the budget (stats().catch_ups).
-  int ranges_per_push = 80;
+  // Work budget, in shifted ranges per second of input (a candidate or an Effort window is
+  // (2s + 1)^2 ranges: 121 with the shipped model, ~9 us each here): a push may compute about
+  // ranges_per_second x (its timestamp - the previous one) of them (9600: ~80 ranges, ~0.75 ms,
+  // a push at 120 Hz; ~320 at 30 Hz, the same share of a frame; preparing a window's features
+  // counts a range per 4 frames); the rest wait in a queue for the next pushes, so that no push
+  // carries a whole boundary's candidates. 0 = no budget: each push computes everything it
+  // made ready. The events are the same either way; only when they come moves. Four limbs
+  // average ~1,600 ranges per second of motion. A queue that falls behind so far that a
+  // waiting boundary's frames would leave the ring finishes that boundary at once, whatever
+  // the budget (stats().catch_ups).
+  double ranges_per_second = 9600.0;
   bool limb_streams = true;                // per-limb decoders (SegmentStream::kLimb)
   bool body_stream = true;                 // the body decoder (SegmentStream::kBody)
   int running_warmup_candidates = 16;      // kRunning: training stats until this many candidates
@@ -151,7 +153,7 @@ struct StreamStats {
   std::uint64_t stream_restarts = 0;      // gaps > max_gap_s or clock restarts: stream ended, restarted
   std::uint64_t candidates_evaluated = 0; // candidate segments through the shift ensemble
   std::uint64_t candidates_skipped = 0;   // candidates whose frames had left the ring buffer
-  std::uint64_t candidates_queued_max = 0;  // most candidates waiting at once (ranges_per_push)
+  std::uint64_t candidates_queued_max = 0;  // most candidates waiting at once (ranges_per_second)
   std::uint64_t catch_ups = 0;            // boundaries finished past the budget: the queue fell behind
   std::uint64_t events_confirmed = 0;     // events queued (all kinds)
   std::uint64_t events_dropped = 0;       // queued while the event queue was full (oldest lost)
