@@ -124,8 +124,8 @@ void score_candidate(StreamContextState& ctx, const StreamLimbState& limb, long 
       const double cm = limb.boundaries[p].change;
       if (std::isfinite(cm)) inside = std::max(inside, cm);
     }
-    terms[static_cast<int>(PairTerm::kEffortChange)] = effort_change_term_of(a.change, b.change, inside);
-    terms[static_cast<int>(PairTerm::kEffortContrast)] = effort_contrast_term_of(c.mean12, a.before, b.after);
+    terms[static_cast<int>(PairTerm::kEffortChange)] = effort_change_term_of(a.change, b.change_short, inside);
+    terms[static_cast<int>(PairTerm::kEffortContrast)] = effort_contrast_term_of(c.mean12, a.before, b.after_short);
   }
   ctx.moments.add(terms);
   c.score = ctx.moments.score(terms, def.weights) - def.options.select_threshold;
@@ -195,8 +195,10 @@ void begin_boundary(StreamContextState& ctx, int limb_index, long long position,
   }
   end.next_start = first_start;
   end.last_start = last_start;
-  end.before[0] = end.after[0] = std::nanf("");
-  end.change = std::nan("");
+  end.before[0] = end.after[0] = end.after_short[0] = std::nanf("");
+  end.change = end.change_short = std::nan("");
+  end.after_done = def.effort_window == 0;
+  end.next_after = first_start;
   end.after_last = after1;
   end.w0 = static_cast<int>(std::max(window_start(first_start), held_first));
   end.frames = static_cast<int>(std::min<long long>(last_frame, static_cast<long long>(std::max(b, after1)) + lag)) - end.w0 + 1;
@@ -231,10 +233,32 @@ bool boundary_work(StreamContextState& ctx, const QueuedBoundary& q, long long& 
   if (end.stage == 2) {
     if (windows && def.effort_after > 0) {
       if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
-      if (!window_effort(ctx, ctx.window_inputs, end, end.frame + 1, end.after_last, end.after, budget)) return false;
+      if (!window_effort(ctx, ctx.window_inputs, end, end.frame + 1, end.after_last, end.after_short, budget)) return false;
     }
-    end.change = effort_change_point(end.before, end.after);
+    end.change_short = effort_change_point(end.before, end.after_short);
+    if (def.effort_after == def.effort_window) {  // the short window is offline's
+      std::copy(end.after_short, end.after_short + kEffortOutputCount, end.after);
+      end.change = end.change_short;
+      end.after_done = true;
+    }
     end.stage = 3;
+  }
+  if (end.stage == 3) {
+    // The earlier boundaries' offline after-windows that this window holds (they start or
+    // pass inside this boundary's candidates).
+    const bool finished = limb.finished;
+    for (; windows && end.next_after < q.position; ++end.next_after) {
+      if (!limb.boundaries.holds(end.next_after)) continue;
+      Boundary& p = limb.boundaries[end.next_after];
+      if (p.after_done || !p.stage) continue;
+      const int last = std::min(p.frame + def.effort_window, static_cast<int>(limb.frame_count - 1));
+      if (last > end.after_last || (!finished && p.frame + def.effort_window > limb.frame_count - 1)) continue;
+      if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
+      if (!window_effort(ctx, ctx.window_inputs, end, p.frame + 1, last, p.after, budget)) return false;
+      p.change = effort_change_point(p.before, p.after);
+      p.after_done = true;
+    }
+    end.stage = 4;
   }
   while (end.usable && end.next_start <= end.last_start) {
     if (budget == 0 || !prepare_window(ctx, q.limb_index, end)) return false;
@@ -292,7 +316,7 @@ void evaluate_queue(StreamContextState& ctx, long long& budget) {
     const StreamLimbState& limb = ctx.limbs[q.limb_index];
     if (!limb.boundaries.holds(q.position)) continue;
     const Boundary& b = limb.boundaries[q.position];
-    waiting += b.stage == 3 ? static_cast<std::uint64_t>(std::max<long long>(0, b.last_start - b.next_start + 1)) : 1;
+    waiting += b.stage == 4 ? static_cast<std::uint64_t>(std::max<long long>(0, b.last_start - b.next_start + 1)) : 1;
   }
   ctx.stats.candidates_queued_max = std::max(ctx.stats.candidates_queued_max, waiting);
 }

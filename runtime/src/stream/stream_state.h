@@ -71,19 +71,26 @@ struct LimbSample {
 struct Boundary {
   int frame = 0;              // 30 Hz frame of the stream
   bool queued = false;        // in the evaluation queue
-  // Its evaluation, one step at a time (candidates_per_push): 0 not begun; 1 starts and window
-  // set, the bank prepared; 2 the Effort window before done; 3 the one after done: candidates.
+  // Its evaluation, one step at a time (ranges_per_second): 0 not begun; 1 starts and window
+  // set, the bank prepared; 2 the Effort window before done; 3 after_short done; 4 the earlier
+  // boundaries' `after` windows this window holds done: candidates.
   int stage = 0;
   bool usable = false;        // the window fits: its candidates can be evaluated
   long long next_start = 0;   // boundary position of the next start to evaluate
   long long last_start = -1;  // inclusive
   int w0 = 0, frames = 0;     // the feature window: stream frames [w0, w0 + frames)
   int after_last = 0;         // the Effort window after: [frame + 1, after_last]
-  // The Effort of the windows before and after it (NaN first output: none) and their change
-  // C = |before - after|_1 (NaN when either is missing); set when its evaluation begins.
+  // The Effort of the windows around it (NaN first output: none): before = [f - W, f - 1];
+  // after = [f + 1, f + W], offline's, computed once its frames are in (after_done), for the
+  // candidates that start at or pass over it; after_short = [f + 1, f + A], for the candidates
+  // that end at it (StreamOptions::effort_after_frames; = after when A = W). change and
+  // change_short: C = |before - after|_1 with each (NaN when a window is missing).
   float before[kEffortOutputCount] = {};
   float after[kEffortOutputCount] = {};
-  double change = 0.0;
+  float after_short[kEffortOutputCount] = {};
+  double change = 0.0, change_short = 0.0;
+  bool after_done = false;
+  long long next_after = 0;   // stage 2: the next earlier boundary whose `after` it computes
 };
 
 // One scored candidate segment [start, end] (30 Hz frames, inclusive) of limb `limb_index`.
