@@ -7,7 +7,7 @@
 #   bash docs/stream_tradeoff.sh WORK [LABANSEG_BIN] [DATA_DIR]
 #
 # WORK is a benchmark work folder kept by `WORK=DIR KEEP_WORK=1 bash docs/make_benchmark.sh`
-# (it holds suite.json, benchmark.lsm and the chains). Takes ~4 minutes here.
+# (it holds suite.json, benchmark.lsm and the chains). Takes ~6 minutes here.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WORK="${1:?usage: stream_tradeoff.sh WORK [LABANSEG_BIN] [DATA_DIR]}"
@@ -30,7 +30,7 @@ print(f"| {a} | {d} | {label} | {m.group(1)} | {m.group(2)} ({m.group(3)}x) | {m
 ' "$a" "$d" "$label"
 }
 for a in 0 12 20; do
-  for d in 3 10; do
+  for d in 3 6 10; do
     row "$a" "$d" "CMU 86_01 (shipped model)" "$DATA/cmu86/86_01.amc" --truth "$DATA/cmu86/86_01.motions.csv" --model assets/models/effort.lsm
     row "$a" "$d" "CMU 13_29 (shipped model)" "$DATA/cmu13/13_29.amc" --model assets/models/effort.lsm
     for source in bandai perform cmu86; do

@@ -169,6 +169,14 @@ StreamTakeFigures defaults_figures(const EvalTake& take, const EffortModel& mode
   CHECK(f.limb_overlaps == 0);
   CHECK(f.stats.candidates_skipped == 0);
   CHECK(f.stats.events_dropped == 0);
+  // What the defaults hold (docs/runtime.md, "Latency"): the count near offline's, the latency.
+  REQUIRE(f.offline_segments > 0);
+  const double ratio = static_cast<double>(f.ended) / f.offline_segments;
+  CHECK(ratio >= 0.75);
+  CHECK(ratio <= 1.25);
+  CHECK(quantile_of(f.latencies_s, 0.5) <= 0.5);
+  CHECK(quantile_of(f.latencies_s, 0.95) <= 1.0);
+  CHECK(f.matched * 2 >= f.offline_segments);  // a floor against regressions; the issue asks 80 %
   return f;
 }
 
@@ -188,8 +196,23 @@ TEST_CASE("stream vs offline lma: the defaults on CMU 86_01, 13_29 and a Bandai 
   const EffortModel model = read_effort_model_file(test::source_path("assets/models/effort.lsm"));
   const EvalTake t86 = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
   const EvalTake t13 = load_eval_take(test::data_path("cmu13/13_29.amc"), "");
-  (void)defaults_figures(t86, model);
+  const StreamTakeFigures f86 = defaults_figures(t86, model);
+  CHECK(std::abs(f86.stream_counts.similarity() - f86.offline_counts.similarity()) <= 2.0);
   (void)defaults_figures(t13, model);
+  // A Bandai chain as the quality benchmark builds them (docs/benchmark.py): one style's bow,
+  // bye, byebye, guide and walk clips with idle holds; truth = the clips' spans.
+  std::vector<std::string> clips;
+  for (const char* action : {"guide", "bow", "walk", "bye", "byebye"}) {
+    clips.push_back(test::data_path(std::string("bandai1/dataset-1_") + action + "_active_001.bvh"));
+  }
+  const ClipChain chain = chain_clip_files(clips, ClipChainOptions{});
+  EvalTake bandai;
+  bandai.path = "bandai chain (active)";
+  bandai.take = chain.take;
+  bandai.tracks = make_body_tracks(bandai.take, take_roles(bandai.take));
+  bandai.truth = chain.truth();
+  const StreamTakeFigures fb = defaults_figures(bandai, model);
+  CHECK(std::abs(fb.stream_counts.similarity() - fb.offline_counts.similarity()) <= 2.0);
 }
 
 // The causal decoder alone (a training-set model: no per-take input standardisation to differ):
