@@ -8,6 +8,7 @@
 
 #include "api_internal.h"
 #include "labanseg/runtime/limb.h"
+#include "labanseg/runtime/segment_event.h"
 
 namespace labanseg::plugin {
 
@@ -222,6 +223,11 @@ const char* labanseg_limb_name(int32_t limb) {
   return labanseg::limb_name(static_cast<Limb>(limb));
 }
 
+const char* labanseg_event_kind_name(int32_t kind) {
+  if (kind < LABANSEG_EVENT_STARTED || kind > LABANSEG_EVENT_CANCELLED) return "";
+  return labanseg::segment_event_kind_name(static_cast<SegmentEventKind>(kind));
+}
+
 const char* labanseg_effort_factor_name(int32_t factor) {
   if (factor < 0 || factor >= kEffortFactorCount) return "";
   return labanseg::effort_factor_name(static_cast<EffortFactor>(factor));
@@ -242,10 +248,15 @@ static_assert(LABANSEG_MAX_JOINTS_PER_ROLE == kMaxJointsPerRole, "joints per rol
 static_assert(LABANSEG_ROLE_RIGHT_WRIST == static_cast<int>(JointRole::kRightWrist), "role order");
 static_assert(LABANSEG_ROLE_RIGHT_ANKLE == static_cast<int>(JointRole::kRightAnkle), "role order");
 static_assert(LABANSEG_LIMB_LEFT_LEG == static_cast<int>(Limb::kLeftLeg), "limb order");
+static_assert(LABANSEG_EVENT_CANCELLED == static_cast<int>(SegmentEventKind::kCancelled),
+              "event kinds");
+static_assert(LABANSEG_EVENT_ENDED == static_cast<int>(SegmentEventKind::kEnded), "event kinds");
+static_assert(LABANSEG_STREAM_BODY == static_cast<int>(SegmentStream::kBody), "event streams");
+static_assert(LABANSEG_STREAM_LIMB == static_cast<int>(SegmentStream::kLimb), "event streams");
 static_assert(LABANSEG_EFFORT_OUTPUT_COUNT == kEffortOutputCount, "effort outputs");
 static_assert(LABANSEG_EFFORT_FACTOR_COUNT == kEffortFactorCount, "effort factors");
 // No hidden padding: the layouts bindings (C#, ctypes, GDScript) write field by field.
-static_assert(sizeof(labanseg_event) == 136, "labanseg_event layout");
+static_assert(sizeof(labanseg_event) == 152, "labanseg_event layout");
 static_assert(sizeof(labanseg_segment) == 112, "labanseg_segment layout");
-static_assert(sizeof(labanseg_stream_options) == 64, "labanseg_stream_options layout");
-static_assert(sizeof(labanseg_stream_stats) == 18 * 8, "labanseg_stream_stats layout");
+static_assert(sizeof(labanseg_stream_options) == 88, "labanseg_stream_options layout");
+static_assert(sizeof(labanseg_stream_stats) == 22 * 8, "labanseg_stream_stats layout");

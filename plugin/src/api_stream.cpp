@@ -15,37 +15,52 @@ labanseg_stream_options default_options() {
   labanseg_stream_options c{};
   c.struct_size = sizeof(labanseg_stream_options);
   c.limbs = o.limbs;
-  c.end_patience_frames = o.end_patience_frames;
-  c.late_starts = o.late_starts ? 1 : 0;
+  c.limb_streams = o.limb_streams ? 1 : 0;
+  c.body_stream = o.body_stream ? 1 : 0;
+  c.commit_delay_frames = o.commit_delay_frames;
+  c.effort_window_frames = o.effort_window_frames;
+  c.effort_after_frames = o.effort_after_frames;
+  c.ranges_per_push = o.ranges_per_push;
   c.event_capacity = o.event_capacity;
   c.scale_frames = o.scale_frames;
   c.pruned_speed_threshold = o.pruned_speed_threshold;
   c.speed_sigma_s = o.speed_sigma_s;
-  c.boundary_sigma_frames = o.boundaries.sigma_frames;
-  c.rise_threshold = o.boundaries.rise_threshold;
+  c.select_threshold = o.select_threshold;
+  c.min_peak_speed = o.min_peak_speed;
+  c.length_prior_s = o.length_prior_s;
   c.max_gap_s = o.max_gap_s;
   return c;
 }
 
-// The runtime's options from the C ones (StreamSegmenter::create checks the ranges).
+// The runtime's options from the C ones; the fields the C struct leaves out keep the runtime's
+// defaults (StreamSegmenter::create checks the ranges).
 StreamOptions to_stream_options(const labanseg_stream_options& c) {
   StreamOptions o;
   o.limbs = c.limbs;
-  o.end_patience_frames = c.end_patience_frames;
-  o.late_starts = c.late_starts != 0;
+  o.limb_streams = c.limb_streams != 0;
+  o.body_stream = c.body_stream != 0;
+  o.commit_delay_frames = c.commit_delay_frames;
+  o.effort_window_frames = c.effort_window_frames;
+  o.effort_after_frames = c.effort_after_frames;
+  o.ranges_per_push = c.ranges_per_push;
   o.event_capacity = c.event_capacity;
   o.scale_frames = c.scale_frames;
   o.pruned_speed_threshold = c.pruned_speed_threshold;
   o.speed_sigma_s = c.speed_sigma_s;
-  o.boundaries.sigma_frames = static_cast<float>(c.boundary_sigma_frames);
-  o.boundaries.rise_threshold = static_cast<float>(c.rise_threshold);
+  o.select_threshold = c.select_threshold;
+  o.min_peak_speed = c.min_peak_speed;
+  o.length_prior_s = c.length_prior_s;
   o.max_gap_s = c.max_gap_s;
   return o;
 }
 
 void to_c_event(const SegmentEvent& e, labanseg_event& out) {
   out.id = e.id;
+  out.motion = e.motion;
+  out.kind = static_cast<int32_t>(e.kind);
+  out.stream = static_cast<int32_t>(e.stream);
   out.limb = static_cast<int32_t>(e.limb);
+  out.label = e.label;
   out.start_s = e.start_s;
   out.end_s = e.end_s;
   out.confirmed_s = e.confirmed_s;
@@ -56,9 +71,9 @@ void to_c_event(const SegmentEvent& e, labanseg_event& out) {
   out.end_native_frame = e.end_native_frame;
   for (int k = 0; k < kEffortOutputCount; ++k) out.effort[k] = e.effort[k];
   out.confidence = e.confidence;
+  out.score = e.score;
   out.deviation = e.deviation;
   for (int f = 0; f < kEffortFactorCount; ++f) out.element[f] = e.element[f];
-  out.reserved = 0;
 }
 
 void to_c_stats(const StreamStats& s, labanseg_stream_stats& out) {
@@ -75,11 +90,15 @@ void to_c_stats(const StreamStats& s, labanseg_stream_stats& out) {
   out.stream_restarts = s.stream_restarts;
   out.candidates_evaluated = s.candidates_evaluated;
   out.candidates_skipped = s.candidates_skipped;
+  out.candidates_queued_max = s.candidates_queued_max;
+  out.catch_ups = s.catch_ups;
   out.events_confirmed = s.events_confirmed;
   out.events_dropped = s.events_dropped;
   out.events_suppressed = s.events_suppressed;
-  out.guessed_ends = s.guessed_ends;
-  out.refuted_guesses = s.refuted_guesses;
+  out.motions_started = s.motions_started;
+  out.motions_ended = s.motions_ended;
+  out.motions_cancelled = s.motions_cancelled;
+  out.decoder_forgotten_frames = s.decoder_forgotten_frames;
 }
 
 std::shared_ptr<StreamObject> find_stream(const char* fn, labanseg_stream stream) noexcept {

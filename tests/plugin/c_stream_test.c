@@ -5,8 +5,9 @@
  *
  * PREFIX.positions / .events / .segments come from plugin_reference (tests/plugin). The take is
  * streamed frame by frame (t = frame / fps, a poll after every push, finish at the end) and every
- * event must equal the C++ runtime's field for field, bit for bit. Then the whole take is
- * segmented offline (labanseg_segment_take, method lma) and must give the segments of
+ * event must equal the C++ runtime's field for field, bit for bit, and every motion id must get
+ * one STARTED, then one ENDED or CANCELLED of the same stream. Then the whole take is segmented
+ * offline (labanseg_segment_take, method lma) and must give the segments of
  * make_method("lma") on the loaded take: the same bounds and limbs, Effort and confidence within
  * 1e-4 (the plugin gets float positions, the reference double forward kinematics).
  * A missing PREFIX.positions (no shared data) prints SKIPPED and exits 0, or 1 under
@@ -92,32 +93,37 @@ static void free_take(Take* take) {
   free(take->xyz);
 }
 
-/* Reads one event line of plugin_reference; 0 at the end. */
+/* Reads one event line of plugin_reference (its print_event order); 0 at the end. */
 static int read_event(FILE* f, labanseg_event* e) {
-  double v[16];
+  double v[15];
   long long frames[4];
-  int limb, element[4], k;
-  unsigned id;
-  if (fscanf(f, "%u %d %lf %lf %lf %lf %lld %lld %lld %lld", &id, &limb, &e->start_s, &e->end_s,
-             &e->confirmed_s, &e->latency_s, &frames[0], &frames[1], &frames[2],
-             &frames[3]) != 10) {
+  int kind, stream, limb, label, element[4], k;
+  unsigned id, motion;
+  if (fscanf(f, "%u %u %d %d %d %d %lf %lf %lf %lf %lld %lld %lld %lld", &id, &motion, &kind,
+             &stream, &limb, &label, &e->start_s, &e->end_s, &e->confirmed_s, &e->latency_s,
+             &frames[0], &frames[1], &frames[2], &frames[3]) != 14) {
     return 0;
   }
-  for (k = 0; k < 14; ++k) {
+  for (k = 0; k < 15; ++k) {
     if (fscanf(f, "%lf", &v[k]) != 1) return 0;
   }
   for (k = 0; k < 4; ++k) {
     if (fscanf(f, "%d", &element[k]) != 1) return 0;
   }
   e->id = id;
+  e->motion = motion;
+  e->kind = kind;
+  e->stream = stream;
   e->limb = limb;
+  e->label = label;
   e->start_frame30 = frames[0];
   e->end_frame30 = frames[1];
   e->start_native_frame = frames[2];
   e->end_native_frame = frames[3];
   for (k = 0; k < 12; ++k) e->effort[k] = (float)v[k];
   e->confidence = (float)v[12];
-  e->deviation = (float)v[13];
+  e->score = (float)v[13];
+  e->deviation = (float)v[14];
   for (k = 0; k < 4; ++k) e->element[k] = (int8_t)element[k];
   return 1;
 }
@@ -125,12 +131,13 @@ static int read_event(FILE* f, labanseg_event* e) {
 /* Field-for-field equality (floats read back exactly: the file holds their widened values). */
 static int same_event(const labanseg_event* a, const labanseg_event* b) {
   int k;
-  if (a->id != b->id || a->limb != b->limb || a->start_s != b->start_s || a->end_s != b->end_s ||
-      a->confirmed_s != b->confirmed_s || a->latency_s != b->latency_s ||
+  if (a->id != b->id || a->motion != b->motion || a->kind != b->kind || a->stream != b->stream ||
+      a->limb != b->limb || a->label != b->label || a->start_s != b->start_s ||
+      a->end_s != b->end_s || a->confirmed_s != b->confirmed_s || a->latency_s != b->latency_s ||
       a->start_frame30 != b->start_frame30 || a->end_frame30 != b->end_frame30 ||
       a->start_native_frame != b->start_native_frame ||
       a->end_native_frame != b->end_native_frame || a->confidence != b->confidence ||
-      a->deviation != b->deviation) {
+      a->score != b->score || a->deviation != b->deviation) {
     return 0;
   }
   for (k = 0; k < 12; ++k) {
@@ -140,6 +147,63 @@ static int same_event(const labanseg_event* a, const labanseg_event* b) {
     if (a->element[k] != b->element[k]) return 0;
   }
   return 1;
+}
+
+/* What the events said of each motion id: one STARTED first, then one ENDED or CANCELLED of
+ * the same stream (checked by note_motion as events come, and by check_motions at the end). */
+typedef struct Motion {
+  int started, closed;
+  int32_t stream;
+} Motion;
+
+typedef struct Motions {
+  Motion* seen; /* seen[motion - 1] */
+  size_t count, capacity;
+} Motions;
+
+static void note_motion(Motions* m, const labanseg_event* e) {
+  Motion* seen;
+  if (e->motion == 0) {
+    EXPECT(0, "event #%u has motion id 0", e->id);
+    return;
+  }
+  if (e->motion > m->capacity) {
+    size_t capacity = m->capacity == 0 ? 64 : 2 * m->capacity;
+    while (capacity < e->motion) capacity *= 2;
+    m->seen = (Motion*)realloc(m->seen, capacity * sizeof(Motion));
+    if (m->seen == NULL) {
+      fprintf(stderr, "FAIL: out of memory\n");
+      exit(1);
+    }
+    memset(m->seen + m->capacity, 0, (capacity - m->capacity) * sizeof(Motion));
+    m->capacity = capacity;
+  }
+  if (e->motion > m->count) m->count = e->motion;
+  seen = &m->seen[e->motion - 1];
+  if (e->kind == LABANSEG_EVENT_STARTED) {
+    EXPECT(seen->started == 0 && seen->closed == 0, "motion %u started twice or after its end",
+           e->motion);
+    ++seen->started;
+    seen->stream = e->stream;
+  } else {
+    EXPECT(e->kind == LABANSEG_EVENT_ENDED || e->kind == LABANSEG_EVENT_CANCELLED,
+           "event #%u has kind %d", e->id, e->kind);
+    EXPECT(seen->started == 1, "motion %u %s before it started", e->motion,
+           labanseg_event_kind_name(e->kind));
+    EXPECT(seen->closed == 0, "motion %u closed twice", e->motion);
+    EXPECT(seen->stream == e->stream, "motion %u changed stream", e->motion);
+    ++seen->closed;
+  }
+}
+
+/* After finish: every motion id 1..count was started once and closed once. */
+static void check_motions(const Motions* m) {
+  size_t k, open = 0;
+  for (k = 0; k < m->count; ++k) {
+    if (m->seen[k].started != 1 || m->seen[k].closed != 1) ++open;
+  }
+  EXPECT(open == 0, "%lu of %lu motions were not started once and then ended or cancelled once",
+         (unsigned long)open, (unsigned long)m->count);
 }
 
 static int read_segment(FILE* f, labanseg_segment* s) {
@@ -183,6 +247,8 @@ int main(int argc, char** argv) {
   FILE* f;
   char *positions_path, *events_path, *segments_path;
   size_t n, k, got = 0, matched = 0, segment_count = 0, reference_count = 0;
+  size_t by_kind[3] = {0, 0, 0}, body_ended = 0;
+  Motions motions = {NULL, 0, 0};
   uint32_t frame;
   int r, mismatch_reported = 0;
   double max_effort_diff = 0.0, max_confidence_diff = 0.0;
@@ -246,14 +312,18 @@ int main(int argc, char** argv) {
       stream_clock += clock() - t0;
       t0 = clock();
       for (k = 0; k < n; ++k) {
+        const labanseg_event* e = &events[k];
         ++got;
-        if (read_event(f, &expected) && same_event(&events[k], &expected)) {
+        note_motion(&motions, e);
+        if (e->kind >= 0 && e->kind <= LABANSEG_EVENT_CANCELLED) ++by_kind[e->kind];
+        if (e->kind == LABANSEG_EVENT_ENDED && e->stream == LABANSEG_STREAM_BODY) ++body_ended;
+        if (read_event(f, &expected) && same_event(e, &expected)) {
           ++matched;
         } else if (!mismatch_reported) {
           mismatch_reported = 1;
-          fprintf(stderr, "FAIL: event #%u (%s %.3f-%.3f s) differs from the C++ runtime's\n",
-                  events[k].id, labanseg_limb_name(events[k].limb), events[k].start_s,
-                  events[k].end_s);
+          fprintf(stderr, "FAIL: event #%u (%s %s %.3f-%.3f s) differs from the C++ runtime's\n",
+                  e->id, labanseg_event_kind_name(e->kind), labanseg_limb_name(e->limb), e->start_s,
+                  e->end_s);
         }
       }
     } while (frame == take.frames && n > 0);
@@ -269,12 +339,25 @@ int main(int argc, char** argv) {
          (unsigned long long)stats.frames_pushed);
   EXPECT(stats.events_confirmed == got, "stats: %llu events confirmed",
          (unsigned long long)stats.events_confirmed);
+  check_motions(&motions);
+  EXPECT(body_ended > 0, "no ended event of the body stream");
+  EXPECT(stats.motions_started == by_kind[LABANSEG_EVENT_STARTED] &&
+             stats.motions_ended == by_kind[LABANSEG_EVENT_ENDED] &&
+             stats.motions_cancelled == by_kind[LABANSEG_EVENT_CANCELLED],
+         "stats: motions %llu started, %llu ended, %llu cancelled; polled %lu, %lu, %lu",
+         (unsigned long long)stats.motions_started, (unsigned long long)stats.motions_ended,
+         (unsigned long long)stats.motions_cancelled, (unsigned long)by_kind[0],
+         (unsigned long)by_kind[1], (unsigned long)by_kind[2]);
   printf(
-      "stream: %lu events, %lu equal to the C++ runtime's; %llu frames at 30 Hz, %llu candidates; "
-      "push+poll %.1f us CPU per frame (mean)\n",
-      (unsigned long)got, (unsigned long)matched, (unsigned long long)stats.frames30,
+      "stream: %lu events, %lu equal to the C++ runtime's; %lu motions (%lu ended, %lu of them "
+      "body, %lu cancelled), each started once then ended or cancelled once; %llu frames at "
+      "30 Hz, %llu candidates; push+poll %.1f us CPU per frame (mean)\n",
+      (unsigned long)got, (unsigned long)matched, (unsigned long)motions.count,
+      (unsigned long)by_kind[LABANSEG_EVENT_ENDED], (unsigned long)body_ended,
+      (unsigned long)by_kind[LABANSEG_EVENT_CANCELLED], (unsigned long long)stats.frames30,
       (unsigned long long)stats.candidates_evaluated,
       1e6 * (double)stream_clock / CLOCKS_PER_SEC / (double)take.frames);
+  free(motions.seen);
 
   /* The whole take offline. */
   memset(&offline, 0, sizeof offline);

@@ -7,9 +7,10 @@ binds it (no labanseg Python package, no compiled glue).
 PREFIX.positions and PREFIX.events come from plugin_reference (tests/plugin): the take's joint
 world positions and the C++ runtime's events for them. The script checks the ABI version,
 describes the skeleton, reads the role map back, streams every frame (t = frame / fps, a poll
-after each push, finish at the end), prints each event, and checks that the events equal the
-C++ runtime's; it also checks that a wrong-sized push and a freed handle give error codes and
-one-line messages. A missing PREFIX.positions (no shared data) prints SKIPPED and exits 0,
+after each push, finish at the end), prints each ended event of the body stream (what a game
+acts on), and checks that the events equal the C++ runtime's and that every motion id gets one
+started, then one ended or cancelled; it also checks that a wrong-sized push and a freed handle
+give error codes and one-line messages. A missing PREFIX.positions (no shared data) prints SKIPPED and exits 0,
 or 1 under LABANSEG_REQUIRE_DATA=1. Exit code 0 when everything holds.
 """
 import array
@@ -18,8 +19,10 @@ import os
 import struct
 import sys
 
-ABI_VERSION = 1
+ABI_VERSION = 2
 OK, INVALID_ARGUMENT, INVALID_HANDLE = 0, 1, 2
+STARTED, ENDED, CANCELLED = 0, 1, 2  # labanseg_event_kind
+STREAM_LIMB, STREAM_BODY = 0, 1      # labanseg_event_stream
 ROLE_COUNT, REQUIRED_ROLES, JOINTS_PER_ROLE = 15, 9, 4
 
 
@@ -39,13 +42,14 @@ class SkeletonDesc(C.Structure):
 
 
 class Event(C.Structure):
-    _fields_ = [("id", C.c_uint32), ("limb", C.c_int32),
+    _fields_ = [("id", C.c_uint32), ("motion", C.c_uint32), ("kind", C.c_int32),
+                ("stream", C.c_int32), ("limb", C.c_int32), ("label", C.c_int32),
                 ("start_s", C.c_double), ("end_s", C.c_double),
                 ("confirmed_s", C.c_double), ("latency_s", C.c_double),
                 ("start_frame30", C.c_int64), ("end_frame30", C.c_int64),
                 ("start_native_frame", C.c_int64), ("end_native_frame", C.c_int64),
-                ("effort", C.c_float * 12), ("confidence", C.c_float), ("deviation", C.c_float),
-                ("element", C.c_int8 * 4), ("reserved", C.c_int32)]
+                ("effort", C.c_float * 12), ("confidence", C.c_float), ("score", C.c_float),
+                ("deviation", C.c_float), ("element", C.c_int8 * 4)]
 
 
 def bind(path):
@@ -55,6 +59,7 @@ def bind(path):
         "labanseg_abi_version": (C.c_uint32, []),
         "labanseg_last_error_message": (C.c_char_p, []),
         "labanseg_limb_name": (C.c_char_p, [C.c_int32]),
+        "labanseg_event_kind_name": (C.c_char_p, [C.c_int32]),
         "labanseg_role_name": (C.c_char_p, [C.c_int32]),
         "labanseg_effort_element_name": (C.c_char_p, [C.c_int32, C.c_int32]),
         "labanseg_model_load_file": (status, [C.c_char_p, C.POINTER(Handle)]),
@@ -99,15 +104,39 @@ def read_events(path):
     with open(path) as f:
         for line in f:
             v = line.split()
-            events.append((int(v[0]), int(v[1]), *map(float, v[2:6]), *map(int, v[6:10]),
-                           *map(float, v[10:24]), *map(int, v[24:28])))
+            # plugin_reference's print_event order, as as_tuple() below.
+            events.append((*map(int, v[0:6]), *map(float, v[6:10]), *map(int, v[10:14]),
+                           *map(float, v[14:29]), *map(int, v[29:33])))
     return events
 
 
 def as_tuple(e):
     # Floats widen to Python floats exactly, as the reference file's %.17g of the widened value.
-    return (e.id, e.limb, e.start_s, e.end_s, e.confirmed_s, e.latency_s, e.start_frame30, e.end_frame30,
-            e.start_native_frame, e.end_native_frame, *e.effort, e.confidence, e.deviation, *e.element)
+    return (e.id, e.motion, e.kind, e.stream, e.limb, e.label, e.start_s, e.end_s, e.confirmed_s,
+            e.latency_s, e.start_frame30, e.end_frame30, e.start_native_frame, e.end_native_frame,
+            *e.effort, e.confidence, e.score, e.deviation, *e.element)
+
+
+def motion_failures(events):
+    """Every motion id: one STARTED first, then exactly one ENDED or CANCELLED of its stream."""
+    seen = {}  # motion -> [stream, closed]
+    failures = []
+    for e in events:
+        if e.kind == STARTED:
+            if e.motion in seen:
+                failures.append("motion %d started twice" % e.motion)
+            seen[e.motion] = [e.stream, 0]
+        elif e.motion not in seen:
+            failures.append("motion %d: kind %d before its start" % (e.motion, e.kind))
+        else:
+            m = seen[e.motion]
+            if m[1] or m[0] != e.stream:
+                failures.append("motion %d closed twice or on another stream" % e.motion)
+            m[1] += 1
+    failures += ["motion %d never ended nor cancelled" % k for k, m in seen.items() if m[1] != 1]
+    if sorted(seen) != list(range(1, len(seen) + 1)):
+        failures.append("motion ids are not 1..%d" % len(seen))
+    return failures
 
 
 def main():
@@ -155,17 +184,20 @@ def main():
     per_frame = joints * 3
     events = (Event * 16)()
     count = C.c_size_t()
-    got = []
+    got, polled = [], []
 
     def poll():
         check(lib.labanseg_stream_poll(stream, events, 16, C.sizeof(Event), C.byref(count)), "poll")
         for e in events[:count.value]:
-            words = " ".join(lib.labanseg_effort_element_name(f, e.element[f]).decode()
-                             for f in range(4) if e.element[f] != 1) or "neutral"
-            print("event #%-3d %-9s %7.2f-%7.2f s  %-28s conf %.2f  latency %.2f s"
-                  % (e.id, lib.labanseg_limb_name(e.limb).decode(), e.start_s, e.end_s, words,
-                     e.confidence, e.latency_s))
+            # What a game acts on: the body stream's ended events (final span and Effort).
+            if e.stream == STREAM_BODY and e.kind == ENDED:
+                words = " ".join(lib.labanseg_effort_element_name(f, e.element[f]).decode()
+                                 for f in range(4) if e.element[f] != 1) or "neutral"
+                print("motion %-3d %-9s %7.2f-%7.2f s  %-28s conf %.2f  latency %.2f s"
+                      % (e.motion, lib.labanseg_limb_name(e.limb).decode(), e.start_s, e.end_s,
+                         words, e.confidence, e.latency_s))
             got.append(as_tuple(e))
+            polled.append(Event.from_buffer_copy(e))
         return count.value
 
     base = C.addressof(floats)
@@ -179,9 +211,14 @@ def main():
 
     expected = read_events(prefix + ".events")
     same = sum(1 for a, b in zip(got, expected) if a == b)
-    print("%d events; %d equal to the C++ runtime's (%d there)" % (len(got), same, len(expected)))
-    if not got:
-        failures.append("no events")
+    kinds = [sum(1 for e in polled if e.kind == k) for k in (STARTED, ENDED, CANCELLED)]
+    body = sum(1 for e in polled if e.kind == ENDED and e.stream == STREAM_BODY)
+    print("%d events (%s); %d equal to the C++ runtime's (%d there); %d body motions ended"
+          % (len(got), ", ".join("%d %s" % (n, lib.labanseg_event_kind_name(k).decode())
+                                 for k, n in enumerate(kinds)), same, len(expected), body))
+    if not got or body == 0:
+        failures.append("no events or no body ended events")
+    failures += motion_failures(polled)
     if same != len(got) or len(got) != len(expected):
         failures.append("events differ from the C++ runtime's")
 

@@ -7,6 +7,7 @@
 // loader; the plugin only ever sees names and float positions.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -127,6 +128,39 @@ bool one_line(const std::string& s) {
   return !s.empty() && s.find('\n') == std::string::npos;
 }
 
+// Every motion id 1..N: one STARTED first, then exactly one ENDED or CANCELLED of the same
+// stream (after finish, none is left open). Returns how many ENDED events `stream` has.
+int check_motions(const std::vector<labanseg_event>& events, int32_t stream) {
+  struct Seen {
+    int started = 0, closed = 0;
+    int32_t stream = -1;
+  };
+  std::vector<Seen> motions;
+  int ended = 0;
+  for (const labanseg_event& e : events) {
+    REQUIRE(e.motion >= 1);
+    if (motions.size() < e.motion) motions.resize(e.motion);
+    Seen& m = motions[e.motion - 1];
+    if (e.kind == LABANSEG_EVENT_STARTED) {
+      CHECK(m.started == 0);
+      ++m.started;
+      m.stream = e.stream;
+      continue;
+    }
+    CHECK((e.kind == LABANSEG_EVENT_ENDED || e.kind == LABANSEG_EVENT_CANCELLED));
+    CHECK(m.started == 1);
+    CHECK(m.closed == 0);
+    CHECK(m.stream == e.stream);
+    ++m.closed;
+    if (e.kind == LABANSEG_EVENT_ENDED && e.stream == stream) ++ended;
+  }
+  for (const Seen& m : motions) {
+    CHECK(m.started == 1);
+    CHECK(m.closed == 1);
+  }
+  return ended;
+}
+
 }  // namespace
 
 TEST_CASE("plugin: versions, names and the last error are plain C data") {
@@ -142,11 +176,26 @@ TEST_CASE("plugin: versions, names and the last error are plain C data") {
   CHECK(std::string(labanseg_limb_name(-1)).empty());
   CHECK(std::string(labanseg_effort_element_name(1, 2)) == "sudden");
   CHECK(std::string(labanseg_effort_element_name(4, 0)).empty());
+  CHECK(std::string(labanseg_event_kind_name(LABANSEG_EVENT_STARTED)) == "started");
+  CHECK(std::string(labanseg_event_kind_name(LABANSEG_EVENT_ENDED)) == "ended");
+  CHECK(std::string(labanseg_event_kind_name(LABANSEG_EVENT_CANCELLED)) == "cancelled");
+  CHECK(std::string(labanseg_event_kind_name(3)).empty());
+  CHECK(std::string(labanseg_event_kind_name(-1)).empty());
   labanseg_stream_options o{};
   REQUIRE(labanseg_stream_options_default(&o) == LABANSEG_OK);
   CHECK(o.struct_size == sizeof o);
-  CHECK(o.limbs == 2);
+  CHECK(o.limbs == 0);  // arms and legs when the legs are mapped, else the arms
+  CHECK(o.limb_streams == 1);
+  CHECK(o.body_stream == 1);
+  CHECK(o.commit_delay_frames == 3);
+  CHECK(o.effort_window_frames == 20);
+  CHECK(o.effort_after_frames == 0);
+  CHECK(o.ranges_per_push == 80);
   CHECK(o.event_capacity == 64);
+  CHECK(o.pruned_speed_threshold == doctest::Approx(0.75));
+  CHECK(o.select_threshold == doctest::Approx(0.5));
+  CHECK(o.min_peak_speed == doctest::Approx(2.0));
+  CHECK(o.length_prior_s == doctest::Approx(1.5));
   CHECK(o.max_gap_s == doctest::Approx(0.5));
   CHECK(labanseg_last_error() == LABANSEG_OK);
   CHECK(message().empty());
@@ -283,7 +332,7 @@ TEST_CASE("plugin: wrong sizes of structs, frames and buffers are refused with w
   std::size_t n = 0;
   CHECK(labanseg_stream_poll(stream, e, 2, sizeof(labanseg_event) - 4, &n) ==
         LABANSEG_ERROR_INVALID_ARGUMENT);
-  CHECK(message().find("event_size is 132, expected 136") != std::string::npos);
+  CHECK(message().find("event_size is 148, expected 152") != std::string::npos);
   CHECK(labanseg_stream_poll(stream, nullptr, 2, sizeof(labanseg_event), &n) ==
         LABANSEG_ERROR_INVALID_ARGUMENT);
   CHECK(labanseg_stream_poll(stream, nullptr, 0, sizeof(labanseg_event), &n) == LABANSEG_OK);
@@ -515,18 +564,108 @@ TEST_CASE("plugin: a stream keeps its model and skeleton; streams on threads mat
   CHECK(same(reference, from_a));
   CHECK(same(reference, from_b));
   for (const labanseg_event& e : reference) {
-    CHECK(e.end_s > e.start_s);
+    CHECK(e.end_s >= e.start_s);
     CHECK(e.latency_s >= 0.0);
-    CHECK(e.reserved == 0);
-    CHECK((e.limb == LABANSEG_LIMB_RIGHT_ARM || e.limb == LABANSEG_LIMB_LEFT_ARM));
+    CHECK(e.label == -1);
+    CHECK((e.limb >= LABANSEG_LIMB_RIGHT_ARM && e.limb <= LABANSEG_LIMB_LEFT_LEG));
+    CHECK((e.stream == LABANSEG_STREAM_LIMB || e.stream == LABANSEG_STREAM_BODY));
+    if (e.kind != LABANSEG_EVENT_ENDED) CHECK(e.confidence == 0.f);
   }
+  CHECK(check_motions(reference, LABANSEG_STREAM_BODY) >= 3);
   // reset() forgets: the same frames give the same events again.
   REQUIRE(labanseg_stream_reset(alone) == LABANSEG_OK);
   CHECK(same(reference, stream_frames(alone, 0, frames, true)));
   double latency = 0;
   REQUIRE(labanseg_stream_minimum_latency_s(alone, &latency) == LABANSEG_OK);
-  CHECK(latency == doctest::Approx(13.0 / 30.0));
+  CHECK(latency == doctest::Approx(10.0 / 30.0));  // 7 frames of lag + 3 of commit delay
   for (labanseg_stream s : {alone, a, b}) CHECK(labanseg_stream_free(s) == LABANSEG_OK);
+}
+
+TEST_CASE("plugin: stream options reach the runtime: streams, limbs, commit delay, work budget") {
+  const labanseg_model model = load_model();
+  const labanseg_skeleton skeleton = make_skeleton();
+  const int frames = std::min(sample().frames, static_cast<int>(15 * sample().fps));
+  auto run = [&](const labanseg_stream_options& o, double* latency) {
+    labanseg_stream s{};
+    REQUIRE(labanseg_stream_create(model, skeleton, &o, &s) == LABANSEG_OK);
+    std::vector<labanseg_event> events = stream_frames(s, 0, frames, true);
+    if (latency != nullptr) REQUIRE(labanseg_stream_minimum_latency_s(s, latency) == LABANSEG_OK);
+    CHECK(labanseg_stream_free(s) == LABANSEG_OK);
+    return events;
+  };
+  auto count = [](const std::vector<labanseg_event>& events, int32_t stream) {
+    return std::count_if(events.begin(), events.end(),
+                         [&](const labanseg_event& e) { return e.stream == stream; });
+  };
+  labanseg_stream_options defaults{};
+  REQUIRE(labanseg_stream_options_default(&defaults) == LABANSEG_OK);
+  const std::vector<labanseg_event> both = run(defaults, nullptr);
+  CHECK(count(both, LABANSEG_STREAM_BODY) > 0);
+  CHECK(count(both, LABANSEG_STREAM_LIMB) > 0);
+
+  labanseg_stream_options o = defaults;
+  o.limb_streams = 0;
+  const std::vector<labanseg_event> body = run(o, nullptr);
+  CHECK(count(body, LABANSEG_STREAM_LIMB) == 0);
+  CHECK(check_motions(body, LABANSEG_STREAM_BODY) > 0);
+  o = defaults;
+  o.body_stream = 0;
+  const std::vector<labanseg_event> limb = run(o, nullptr);
+  CHECK(count(limb, LABANSEG_STREAM_BODY) == 0);
+  CHECK(check_motions(limb, LABANSEG_STREAM_LIMB) > 0);
+  o.limb_streams = 0;
+  labanseg_stream none{};
+  CHECK(labanseg_stream_create(model, skeleton, &o, &none) == LABANSEG_ERROR_INVALID_ARGUMENT);
+  CHECK(message().find("nothing to report") != std::string::npos);
+
+  o = defaults;
+  o.limbs = 2;  // the arms only
+  for (const labanseg_event& e : run(o, nullptr))
+    CHECK((e.limb == LABANSEG_LIMB_RIGHT_ARM || e.limb == LABANSEG_LIMB_LEFT_ARM));
+
+  // The commit delay and the Effort after-window add to the latency frame for frame.
+  double latency = 0.0;
+  o = defaults;
+  o.commit_delay_frames = 0;
+  run(o, &latency);
+  CHECK(latency == doctest::Approx(7.0 / 30.0));
+  o.effort_after_frames = 10;
+  run(o, &latency);
+  CHECK(latency == doctest::Approx(17.0 / 30.0));
+
+  // The work budget moves when events come, never what they say: each decoder's (the body's,
+  // each limb's) events in order are the same decisions (ids and motion ids count events of
+  // every decoder in the order they were queued, so they may differ).
+  auto by_decoder = [](std::vector<labanseg_event> events) {
+    std::stable_sort(events.begin(), events.end(),
+                     [](const labanseg_event& a, const labanseg_event& b) {
+                       const int ta = a.stream == LABANSEG_STREAM_BODY ? -1 : a.limb;
+                       const int tb = b.stream == LABANSEG_STREAM_BODY ? -1 : b.limb;
+                       return ta < tb;
+                     });
+    return events;
+  };
+  o = defaults;
+  o.ranges_per_push = 0;
+  const std::vector<labanseg_event> at_once = by_decoder(run(o, nullptr));
+  const std::vector<labanseg_event> budgeted = by_decoder(both);
+  REQUIRE(at_once.size() == budgeted.size());
+  for (std::size_t k = 0; k < budgeted.size(); ++k) {
+    const labanseg_event &a = at_once[k], &b = budgeted[k];
+    CAPTURE(k);
+    CHECK(a.kind == b.kind);
+    CHECK(a.stream == b.stream);
+    CHECK(a.limb == b.limb);
+    CHECK(a.start_frame30 == b.start_frame30);
+    CHECK(a.end_frame30 == b.end_frame30);
+    for (int i = 0; i < LABANSEG_EFFORT_OUTPUT_COUNT; ++i)
+      CHECK(a.effort[i] == doctest::Approx(b.effort[i]).epsilon(1e-5));
+  }
+  o.ranges_per_push = -1;
+  CHECK(labanseg_stream_create(model, skeleton, &o, &none) == LABANSEG_ERROR_INVALID_ARGUMENT);
+  CHECK(one_line(message()));
+  CHECK(labanseg_skeleton_free(skeleton) == LABANSEG_OK);
+  CHECK(labanseg_model_free(model) == LABANSEG_OK);
 }
 
 TEST_CASE("plugin: offline methods, parameters and gaps") {

@@ -4,9 +4,10 @@
 //
 // Writes
 //   OUT_PREFIX.positions  the take's joint world positions as the plugin is fed them (below);
-//   OUT_PREFIX.events     the events of the C++ runtime's StreamSegmenter (default options) fed
-//                         those positions at t = frame / fps, polled after every push, then
-//                         finish() — as live_input streams a take;
+//   OUT_PREFIX.events     the events of the C++ runtime's StreamSegmenter (default options: limb
+//                         and body streams, started/ended/cancelled) fed those positions at
+//                         t = frame / fps, polled after every push, then finish() — as
+//                         live_input streams a take;
 //   OUT_PREFIX.segments   make_method("lma") with default parameters on the take itself (the
 //                         `labanseg segment` path: loader, forward kinematics in double).
 // Text lines, numbers printed with %.17g (floats widened to double first) so they read back
@@ -51,13 +52,17 @@ void put(std::FILE* f, const T& v) {
   std::fwrite(&v, sizeof v, 1, f);
 }
 
+// One event per line: id motion kind stream limb label start_s end_s confirmed_s latency_s
+// start_frame30 end_frame30 start_native_frame end_native_frame effort[12] confidence score
+// deviation element[4] (labanseg_event's fields; c_stream_test.c and ctypes_stream.py read it).
 void print_event(std::FILE* f, const SegmentEvent& e) {
-  std::fprintf(f, "%u %d %.17g %.17g %.17g %.17g %lld %lld %lld %lld", e.id,
-               static_cast<int>(e.limb), e.start_s, e.end_s, e.confirmed_s, e.latency_s,
+  std::fprintf(f, "%u %u %d %d %d %d %.17g %.17g %.17g %.17g %lld %lld %lld %lld", e.id, e.motion,
+               static_cast<int>(e.kind), static_cast<int>(e.stream), static_cast<int>(e.limb),
+               static_cast<int>(e.label), e.start_s, e.end_s, e.confirmed_s, e.latency_s,
                e.start_frame30, e.end_frame30, e.start_native_frame, e.end_native_frame);
   for (float v : e.effort) std::fprintf(f, " %.17g", static_cast<double>(v));
-  std::fprintf(f, " %.17g %.17g", static_cast<double>(e.confidence),
-               static_cast<double>(e.deviation));
+  std::fprintf(f, " %.17g %.17g %.17g", static_cast<double>(e.confidence),
+               static_cast<double>(e.score), static_cast<double>(e.deviation));
   for (std::int8_t el : e.element) std::fprintf(f, " %d", el);
   std::fprintf(f, "\n");
 }
@@ -141,8 +146,14 @@ int run(int argc, char** argv) {
     for (int n; (n = segmenter.poll(context, Span<SegmentEvent>(events))) > 0; count += n) {
       for (int k = 0; k < n; ++k) print_event(f.f, events[k]);
     }
-    std::printf("%s: %d joints, %d frames at %g Hz; C++ runtime: %d events\n", take_path.c_str(),
-                joints, take.frame_count, take.fps, count);
+    const StreamStats& st = context.stats();
+    std::printf(
+        "%s: %d joints, %d frames at %g Hz; C++ runtime: %d events (motions: %llu started, %llu "
+        "ended, %llu cancelled)\n",
+        take_path.c_str(), joints, take.frame_count, take.fps, count,
+        static_cast<unsigned long long>(st.motions_started),
+        static_cast<unsigned long long>(st.motions_ended),
+        static_cast<unsigned long long>(st.motions_cancelled));
   }
 
   {  // offline lma, as `labanseg segment`

@@ -3,7 +3,7 @@
  * What an engine binds (Unity P/Invoke, Unreal, Godot GDExtension, Python ctypes, in-house
  * engines): load a trained Effort model, describe a skeleton and read back which joints feed
  * the method's roles, create one stream per character, push its joint world positions every
- * tick, poll the segment events the stream confirmed (plain structs, as the C++ runtime's
+ * tick, poll the segment events the stream decided (plain structs, as the C++ runtime's
  * labanseg::SegmentEvent), and, for tools, segment a whole take offline with the same method
  * the `labanseg segment` command runs.
  *
@@ -13,7 +13,17 @@
  *   labanseg_stream c;       labanseg_stream_create(m, s, NULL, &c);
  *   every tick:  labanseg_stream_push(c, xyz, 3 * joint_count, t);
  *                labanseg_stream_poll(c, events, 16, sizeof(labanseg_event), &n);
+ *                for each event e:
+ *                  if (e.stream == LABANSEG_STREAM_BODY && e.kind == LABANSEG_EVENT_ENDED)
+ *                    act on the motion [e.start_s, e.end_s] with e.element[], e.confidence;
  *   labanseg_stream_free(c); labanseg_skeleton_free(s); labanseg_model_free(m);
+ *
+ * What game code sees: each motion (id e.motion) gets a STARTED (provisional, as early as the
+ * limb's speed shows it: a cue, not a decision), then exactly one ENDED (final span, Effort and
+ * confidence, never revised) or CANCELLED (retracts the STARTED). Act on ENDED events of the
+ * body stream (the segments `labanseg segment` gives offline, no two overlapping), or of the
+ * limb stream for per-limb reactions (one arm's motion while the other moves). An ENDED comes
+ * about 0.33 s after the motion's end at the defaults (labanseg_stream_minimum_latency_s).
  *
  * Conventions
  * - Every function returns a labanseg_status (LABANSEG_OK = 0) unless it is a pure query of a
@@ -62,7 +72,7 @@ extern "C" {
 
 /* The ABI this header describes. labanseg_abi_version() returns the library's; refuse to run
  * when they differ. Bumped on any incompatible change of a function or struct. */
-#define LABANSEG_ABI_VERSION 1u
+#define LABANSEG_ABI_VERSION 2u
 
 /* [SECTION] Status and errors ------------------------------------------------------------- */
 
@@ -195,18 +205,26 @@ LABANSEG_API labanseg_status labanseg_skeleton_free(labanseg_skeleton skeleton);
 
 /* [SECTION] Stream ------------------------------------------------------------------------ */
 
-/* The runtime's labanseg::StreamOptions (docs/runtime.md explains each). */
+/* The runtime's labanseg::StreamOptions (stream_segmenter.h; docs/runtime.md explains each), the
+ * options a game tunes. The rest (pair weights, term prior, standardisation, facing, confidence
+ * window) keep the runtime's defaults. Counts of frames are 30 Hz classifier frames. */
 typedef struct labanseg_stream_options {
   uint32_t struct_size;          /* sizeof(labanseg_stream_options) */
-  int32_t limbs;                 /* 2 = both arms (default), 4 = arms and legs (legs mapped) */
-  int32_t end_patience_frames;   /* -1 exact decisions only; P >= 0 early guesses (default 0) */
-  int32_t late_starts;           /* 1 (default): re-pair ends while start scores fill in */
-  int32_t event_capacity;        /* events kept between polls, oldest dropped (default 64) */
-  int32_t scale_frames;          /* 30 Hz frames whose median body scale is kept (default 30) */
-  double pruned_speed_threshold; /* body units/s; speed minima below it are boundaries (1.5) */
+  int32_t limbs;                 /* 0 (default): arms and legs when the legs are mapped, else the
+                                    arms; 2: the arms; 4: arms and legs (leg roles must be mapped) */
+  int32_t limb_streams;          /* 1 (default): per-limb decoders (LABANSEG_STREAM_LIMB events) */
+  int32_t body_stream;           /* 1 (default): the body decoder (LABANSEG_STREAM_BODY events) */
+  int32_t commit_delay_frames;   /* ENDED waits for candidates ending this much later (3) */
+  int32_t effort_window_frames;  /* Effort window around each boundary, 0 = terms off (20) */
+  int32_t effort_after_frames;   /* frames of that window after a boundary; delays scores (0) */
+  int32_t ranges_per_push;       /* work budget per push in shifted ranges, 0 = no budget (80) */
+  int32_t event_capacity;        /* events kept between polls, oldest dropped (64) */
+  int32_t scale_frames;          /* frames whose median body scale is kept (30) */
+  double pruned_speed_threshold; /* body units/s; speed minima below it are boundaries (0.75) */
   double speed_sigma_s;          /* smoothing of that speed, seconds (0.05) */
-  double boundary_sigma_frames;  /* smoothing of the boundary scores, 30 Hz frames (2) */
-  double rise_threshold;         /* keep a score minimum only when it rises more after (0) */
+  double select_threshold;       /* pair score a segment must pass, score units (0.5) */
+  double min_peak_speed;         /* body units/s a limb must reach inside a segment (2) */
+  double length_prior_s;         /* the typical motion length of the length term, s (1.5) */
   double max_gap_s;              /* a longer timestamp gap ends the stream (0.5 s) */
 } labanseg_stream_options;
 
@@ -233,20 +251,48 @@ LABANSEG_API const char* labanseg_effort_factor_name(int32_t factor);
  * "bound"; "" when out of range. */
 LABANSEG_API const char* labanseg_effort_element_name(int32_t factor, int32_t element);
 
-/* One confirmed motion: labanseg::SegmentEvent (segment_event.h) field for field. No NaN. */
+/* What an event says of its motion (labanseg::SegmentEventKind). Every motion id gets one
+ * STARTED, then exactly one ENDED or CANCELLED:
+ *   STARTED    provisional: a limb's speed shows a motion began; span = [the boundary it left
+ *              from, the frame its speed showed it]. Show a cue, do not commit gameplay to it.
+ *   ENDED      final: the committed span and its Effort, confidence, score (never revised).
+ *   CANCELLED  retracts the STARTED of the same motion id (span = the started's).
+ * An ENDED the early start did not see comes right after its own STARTED. */
+typedef enum labanseg_event_kind {
+  LABANSEG_EVENT_STARTED = 0,
+  LABANSEG_EVENT_ENDED = 1,
+  LABANSEG_EVENT_CANCELLED = 2
+} labanseg_event_kind;
+/* "started", "ended", "cancelled"; "" for an unknown value. */
+LABANSEG_API const char* labanseg_event_kind_name(int32_t kind);
+
+/* Which decoder an event comes from (labanseg::SegmentStream). */
+typedef enum labanseg_event_stream {
+  LABANSEG_STREAM_LIMB = 0, /* each limb decoded alone: one limb's motions never overlap */
+  LABANSEG_STREAM_BODY = 1  /* all limbs decoded together, as offline `labanseg segment`: no two
+                               body motions overlap, whatever their limbs */
+} labanseg_event_stream;
+
+/* One decision about a motion: labanseg::SegmentEvent (segment_event.h) field for field (in an
+ * order without hidden padding). No NaN. Effort, element, confidence, score and deviation are
+ * filled for ENDED only (zeros otherwise). */
 typedef struct labanseg_event {
-  uint32_t id;                        /* 1, 2, 3 ... per stream, in confirmation order */
-  int32_t limb;                       /* labanseg_limb the motion ran on */
-  double start_s, end_s;              /* inclusive bounds, seconds on the caller's clock */
-  double confirmed_s;                 /* timestamp of the push (or finish) that confirmed it */
-  double latency_s;                   /* confirmed_s - end_s */
-  int64_t start_frame30, end_frame30; /* 30 Hz frames from the first push */
-  int64_t start_native_frame, end_native_frame; /* native frames from the first push */
+  uint32_t id;           /* 1, 2, 3 ... per stream, in the order events were queued */
+  uint32_t motion;       /* 1, 2, 3 ... per stream: a STARTED and its ENDED/CANCELLED share it */
+  int32_t kind;          /* labanseg_event_kind */
+  int32_t stream;        /* labanseg_event_stream */
+  int32_t limb;          /* labanseg_limb: the limb it ran on (body: the chosen candidate's) */
+  int32_t label;         /* a motion-type label once a classifier is set; -1: none */
+  double start_s, end_s; /* inclusive bounds, seconds on the caller's clock */
+  double confirmed_s;    /* timestamp of the push (or finish) that decided it */
+  double latency_s;      /* confirmed_s - end_s */
+  int64_t start_frame30, end_frame30;           /* 30 Hz frames from the first accepted push */
+  int64_t start_native_frame, end_native_frame; /* native frames from the first accepted push */
   float effort[LABANSEG_EFFORT_OUTPUT_COUNT];   /* each in [0, 1], factor-major */
-  float confidence; /* share of recent candidates with a higher deviation, [0, 1] */
+  float confidence; /* share of recent candidate segments this one outscores, [0, 1] */
+  float score;      /* pair score minus select_threshold (> 0 for a kept segment) */
   float deviation;  /* D(start, end) of the shift ensemble */
   int8_t element[LABANSEG_EFFORT_FACTOR_COUNT]; /* winning element (0, 1, 2) per factor */
-  int32_t reserved;                             /* 0 */
 } labanseg_event;
 
 /* Counters of what push() met (labanseg::StreamStats), since creation or reset. */
@@ -255,7 +301,11 @@ typedef struct labanseg_stream_stats {
   uint64_t wrong_size_frames, nonfinite_timestamps, invalid_frames, frames_before_first_valid;
   uint64_t repeated_timestamps, out_of_order_timestamps, dropped_frames, stream_restarts;
   uint64_t candidates_evaluated, candidates_skipped;
-  uint64_t events_confirmed, events_dropped, events_suppressed, guessed_ends, refuted_guesses;
+  uint64_t candidates_queued_max; /* most candidates waiting at once (ranges_per_push) */
+  uint64_t catch_ups;             /* boundaries finished past the budget: the queue fell behind */
+  uint64_t events_confirmed, events_dropped, events_suppressed;
+  uint64_t motions_started, motions_ended, motions_cancelled; /* both streams summed */
+  uint64_t decoder_forgotten_frames; /* decoder floors moved by its capacity */
 } labanseg_stream_stats;
 
 /* A stream for one character of `skeleton`, evaluating `model`. `options` NULL = defaults.
@@ -273,7 +323,7 @@ LABANSEG_API labanseg_status labanseg_stream_create(labanseg_model model,
  * runtime documents, returning OK. No allocation. */
 LABANSEG_API labanseg_status labanseg_stream_push(labanseg_stream stream, const float* joint_xyz,
                                                   size_t float_count, double timestamp_s);
-/* Moves up to `capacity` confirmed events, oldest first, into `events`; `out_count` gets how
+/* Moves up to `capacity` queued events, oldest first, into `events`; `out_count` gets how
  * many (0 when none). `event_size` must be sizeof(labanseg_event). No allocation. */
 LABANSEG_API labanseg_status labanseg_stream_poll(labanseg_stream stream, labanseg_event* events,
                                                   size_t capacity, size_t event_size,
@@ -287,8 +337,10 @@ LABANSEG_API labanseg_status labanseg_stream_reset(labanseg_stream stream);
 LABANSEG_API labanseg_status labanseg_stream_stats_get(labanseg_stream stream,
                                                        labanseg_stream_stats* out,
                                                        size_t stats_size);
-/* The fixed part of the confirmation latency, seconds: an event comes at least this long after
- * the next candidate boundary past the motion's end (0.43 s at the defaults). */
+/* The fixed part of an ENDED event's latency, seconds: max(Rs + 2, s + 2 + effort_after_frames)
+ * + commit_delay_frames 30 Hz frames after the motion's end (Rs the speed smoothing radius, s the
+ * model's max shift), plus up to one input frame: 10 frames (0.33 s) at the defaults with the
+ * shipped model (7 frames of feature lag + 3 of commit delay). */
 LABANSEG_API labanseg_status labanseg_stream_minimum_latency_s(labanseg_stream stream, double* out);
 LABANSEG_API labanseg_status labanseg_stream_free(labanseg_stream stream);
 
