@@ -1,7 +1,8 @@
 # engine_host: a tiny GLFW + Dear ImGui "engine" embedding the labanseg editor panel
 # (labanseg::editor_panel) and streaming its character through the C ABI (labanseg::plugin).
 # CTest (when xvfb-run exists): a headless run on the sample take writes a screenshot with the
-# panels' proposals and the console's events; a must-fail run on a missing take.
+# panels' proposals and the console's motions (body ended events); a must-fail run on a missing
+# take.
 if(NOT TARGET labanseg_editor_panel OR NOT TARGET labanseg_plugin)
   message(STATUS "engine_host: not built (needs the plugin and the editor panels)")
   return()
@@ -24,7 +25,7 @@ add_test(NAME engine_host COMMAND ${gl_run} $<TARGET_FILE:engine_host>
          ${PROJECT_SOURCE_DIR}/assets/takes/sample.bvh --model ${model}
          --screenshot ${CMAKE_CURRENT_BINARY_DIR}/engine_host.png --frames 6 --game-seconds 20)
 set_tests_properties(engine_host PROPERTIES
-  PASS_REGULAR_EXPRESSION "wrote .*engine_host.png \\([0-9]+ frames pushed, [1-9][0-9]* events\\)"
+  PASS_REGULAR_EXPRESSION "wrote .*engine_host.png \\([0-9]+ frames pushed, [1-9][0-9]* events, [1-9][0-9]* motions ended\\)"
   TIMEOUT 300 RESOURCE_LOCK xvfb)
 add_test(NAME engine_host_missing_take COMMAND ${gl_run} $<TARGET_FILE:engine_host>
          ${CMAKE_CURRENT_BINARY_DIR}/no_such_take.bvh --model ${model} --screenshot ${CMAKE_CURRENT_BINARY_DIR}/none.png)

@@ -5,7 +5,9 @@
 //   the screen (labanseg/editor_panel.h): the host owns the EditorDocument and passes it in.
 // - Game side: its "player character" plays the take and pushes its joint world positions to
 //   the plugin's C ABI each tick (labanseg/labanseg.h: model, skeleton, stream, push, poll), and
-//   the Console logs the segment events, as gameplay code would react to them.
+//   the Console logs each motion the stream decided (the `ended` events of the body stream: final
+//   span and Effort; `started` is provisional and `cancelled` retracts it, so neither is acted
+//   on), as gameplay code would react to them.
 //
 //   engine_host TAKE [--model FILE.lsm] [--screenshot FILE.png [--frames N] [--game-seconds S]]
 //
@@ -138,11 +140,15 @@ class PlayerCharacter {
 
   const std::deque<std::string>& log() const { return log_; }
   long long frames_pushed() const { return next_frame_; }
-  int events() const { return events_; }
+  int events() const { return events_; }    // every event polled
+  int motions() const { return motions_; }  // the body stream's ended events
 
  private:
+  // Gameplay reacts to final decisions only: the body stream's ended events.
   void log_event(const labanseg_event& e) {
     ++events_;
+    if (e.stream != LABANSEG_STREAM_BODY || e.kind != LABANSEG_EVENT_ENDED) return;
+    ++motions_;
     std::string words;
     for (int f = 0; f < LABANSEG_EFFORT_FACTOR_COUNT; ++f) {
       if (e.element[f] == 1) continue;
@@ -153,8 +159,8 @@ class PlayerCharacter {
     const char* side = e.limb == LABANSEG_LIMB_LEFT_ARM    ? "L arm"
                        : e.limb == LABANSEG_LIMB_RIGHT_ARM ? "R arm"
                                                            : "leg";
-    std::snprintf(line, sizeof line, "#%u %s %.2f-%.2f s %.2f %s", e.id, side, e.start_s, e.end_s,
-                  e.confidence, words.empty() ? "neutral" : words.c_str());
+    std::snprintf(line, sizeof line, "#%u %s %.2f-%.2f s %.2f %s", e.motion, side, e.start_s,
+                  e.end_s, e.confidence, words.empty() ? "neutral" : words.c_str());
     log_.push_back(line);
     while (log_.size() > 200) log_.pop_front();
   }
@@ -166,6 +172,7 @@ class PlayerCharacter {
   std::vector<float> xyz_;
   long long next_frame_ = 0;
   int events_ = 0;
+  int motions_ = 0;
   std::deque<std::string> log_;
 };
 
@@ -183,6 +190,7 @@ void draw_engine_windows(const PlayerCharacter& player, double game_t, bool& fol
   ImGui::Text("game clock  %.2f s", game_t);
   ImGui::Text("frames pushed  %lld", player.frames_pushed());
   ImGui::Text("segment events  %d", player.events());
+  ImGui::Text("motions ended  %d", player.motions());
   ImGui::Unindent();
   ImGui::Separator();
   ImGui::Checkbox("Editor follows the game clock", &follow_clock);
@@ -192,7 +200,7 @@ void draw_engine_windows(const PlayerCharacter& player, double game_t, bool& fol
   ImGui::SetNextWindowPos(ImVec2(0.f, top + height * 0.42f), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(width, height * 0.58f), ImGuiCond_Always);
   ImGui::Begin("Console", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
-  ImGui::TextDisabled("gameplay: labanseg events (start-end, confidence, Effort)");
+  ImGui::TextDisabled("gameplay: labanseg motions ended (start-end, confidence, Effort)");
   ImGui::Separator();
   ImGui::BeginChild("log");
   for (const std::string& line : player.log()) ImGui::TextUnformatted(line.c_str());
@@ -331,8 +339,9 @@ int run(const Args& args) {
           std::fprintf(stderr, "engine_host: cannot write %s\n", args.screenshot.c_str());
           exit_code = 1;
         } else {
-          std::printf("engine_host: wrote %s (%lld frames pushed, %d events)\n",
-                      args.screenshot.c_str(), player.frames_pushed(), player.events());
+          std::printf("engine_host: wrote %s (%lld frames pushed, %d events, %d motions ended)\n",
+                      args.screenshot.c_str(), player.frames_pushed(), player.events(),
+                      player.motions());
         }
         glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
