@@ -54,9 +54,13 @@ Array LabansegStream::poll() {
       const labanseg_event& e = events[k];
       Dictionary d;
       d["id"] = static_cast<int64_t>(e.id);
+      d["motion"] = static_cast<int64_t>(e.motion);
+      d["kind"] = String(labanseg_event_kind_name(e.kind));
+      d["stream"] = String(e.stream == LABANSEG_STREAM_BODY ? "body" : "limb");
       d["limb"] = String(labanseg_limb_name(e.limb));
       d["start_s"] = e.start_s;
       d["end_s"] = e.end_s;
+      d["latency_s"] = e.latency_s;
       PackedFloat32Array effort;
       for (float v : e.effort) effort.push_back(v);
       PackedInt32Array elements;
@@ -64,6 +68,7 @@ Array LabansegStream::poll() {
       d["effort"] = effort;
       d["elements"] = elements;
       d["confidence"] = e.confidence;
+      d["score"] = e.score;
       out.push_back(d);
     }
   }

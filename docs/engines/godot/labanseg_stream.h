@@ -3,7 +3,11 @@
 //   var s := LabansegStream.new()
 //   s.open("res://effort.lsm", bone_names, bone_parents, 60.0)   # -> OK or an error string
 //   func _physics_process(_d): s.push(positions, Time.get_ticks_msec() / 1000.0)
-//       for e in s.poll(): print(e.limb, e.start_s, e.end_s, e.elements)
+//       for e in s.poll():
+//           if e.stream == "body" and e.kind == "ended":   # final: act on it
+//               print(e.motion, e.limb, e.start_s, e.end_s, e.elements, e.confidence)
+// Each motion gets "started" (provisional), then one "ended" (final span and Effort) or
+// "cancelled" (retracts the started), sharing e.motion; "ended" comes ~0.33 s after the motion.
 #pragma once
 
 #include <godot_cpp/classes/ref_counted.hpp>
@@ -24,7 +28,9 @@ class LabansegStream : public godot::RefCounted {
                      const godot::PackedInt32Array& parents, double native_fps);
   // positions: joint_count x 3 floats (world, Y up). Returns the labanseg_status.
   int push(const godot::PackedFloat32Array& positions, double timestamp_s);
-  // Confirmed events as Dictionaries {id, limb, start_s, end_s, effort, elements, confidence}.
+  // Events as Dictionaries {id, motion, kind ("started"/"ended"/"cancelled"), stream ("limb"/
+  // "body"), limb, start_s, end_s, latency_s, effort, elements, confidence, score}; effort,
+  // elements, confidence and score are filled for "ended" only.
   godot::Array poll();
   void finish();
 

@@ -1,7 +1,7 @@
 // Labanseg.cs — Unity (C#) binding of liblabanseg's C ABI (plugin/include/labanseg/labanseg.h,
-// ABI 1) by P/Invoke. NOT BUILT OR RUN HERE (no Unity/Mono in this repository's CI): it is
-// written field for field against labanseg.h, whose struct sizes the plugin's own tests pin
-// (labanseg_event 136 bytes, labanseg_segment 112, labanseg_stream_options 64). Check with
+// ABI 2) by P/Invoke. NOT BUILT OR RUN HERE (no Unity/Mono in this repository's CI): it is
+// written field for field against labanseg.h, whose struct sizes the plugin's own static_asserts
+// pin (labanseg_event 152 bytes, labanseg_segment 112, labanseg_stream_options 88). Check with
 // Marshal.SizeOf in the Editor once (LabansegNative.CheckLayout below does it).
 //
 // Install: put liblabanseg.so (Linux), labanseg.dll (Windows) or liblabanseg.dylib (macOS) under
@@ -14,8 +14,17 @@
 //   void FixedUpdate() {
 //     for (int j = 0; j < bones.Length; ++j) { var p = bones[j].position; xyz[3*j] = p.x; ... }
 //     stream.Push(xyz, Time.timeAsDouble);
-//     foreach (var e in stream.Poll()) OnMotion(e);   // e.Element(1) == 2: Sudden
+//     foreach (var e in stream.Poll())
+//       if (e.Stream == EventStream.Body && e.Kind == EventKind.Ended) OnMotion(e);  // final
 //   }
+//
+// What game code sees: each motion (e.Motion) gets a Started (provisional: a cue at most), then
+// exactly one Ended (final span, Effort, Confidence; never revised) or Cancelled (retracts the
+// Started). Act on Ended events of the Body stream (no two overlap, as offline `labanseg
+// segment`), or of the Limb stream for per-limb reactions. An Ended comes about 0.33 s after the
+// motion ends at the defaults: 7 frames (30 Hz) of feature lag + CommitDelayFrames (3); a larger
+// CommitDelayFrames or EffortAfterFrames is closer to offline and later, RangesPerPush spreads the
+// work over pushes (0 = all at once) without changing the events.
 //
 // Unity is left-handed, Y up; the method only needs Y up and consistent units (it normalises the
 // body scale and mirrors the left arm itself), so world positions can be passed as they are.
@@ -32,6 +41,8 @@ namespace Labanseg
     }
 
     public enum Limb : int { RightArm = 0, LeftArm = 1, RightLeg = 2, LeftLeg = 3, Merged = 4 }
+    public enum EventKind : int { Started = 0, Ended = 1, Cancelled = 2 }  // labanseg_event_kind
+    public enum EventStream : int { Limb = 0, Body = 1 }                   // labanseg_event_stream
 
     [StructLayout(LayoutKind.Sequential)] public struct Handle { public ulong Id; }
 
@@ -50,21 +61,28 @@ namespace Labanseg
     public struct StreamOptions
     {
         public uint StructSize;
-        public int Limbs, EndPatienceFrames, LateStarts, EventCapacity, ScaleFrames;
-        public double PrunedSpeedThreshold, SpeedSigmaS, BoundarySigmaFrames, RiseThreshold, MaxGapS;
+        public int Limbs;            // 0 arms and legs when the legs are mapped, else arms; 2; 4
+        public int LimbStreams, BodyStream;  // 1/0: per-limb decoders, the body decoder
+        public int CommitDelayFrames, EffortWindowFrames, EffortAfterFrames;  // 30 Hz frames
+        public int RangesPerPush;    // work budget per push, 0 = none
+        public int EventCapacity, ScaleFrames;
+        public double PrunedSpeedThreshold, SpeedSigmaS, SelectThreshold, MinPeakSpeed, LengthPriorS, MaxGapS;
     }
 
     [StructLayout(LayoutKind.Sequential)]
     public struct SegmentEvent
     {
-        public uint Id;
+        public uint Id, Motion;      // Motion: a Started and its Ended/Cancelled share it
+        public EventKind Kind;
+        public EventStream Stream;
         public Limb Limb;
+        public int Label;            // -1: no motion classifier
         public double StartS, EndS, ConfirmedS, LatencyS;
         public long StartFrame30, EndFrame30, StartNativeFrame, EndNativeFrame;
+        // Ended only (zeros otherwise):
         [MarshalAs(UnmanagedType.ByValArray, SizeConst = 12)] public float[] Effort;
-        public float Confidence, Deviation;
+        public float Confidence, Score, Deviation;
         [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public sbyte[] ElementPerFactor;
-        public int Reserved;
 
         // Winning element of a factor (0 Space, 1 Time, 2 Weight, 3 Flow): 0 indulging, 1 neutral,
         // 2 condensing (e.g. Element(1) == 2 is Sudden).
@@ -93,7 +111,7 @@ namespace Labanseg
     public static class LabansegNative
     {
         const string Lib = "labanseg";  // liblabanseg.so / labanseg.dll / liblabanseg.dylib
-        public const uint AbiVersion = 1;
+        public const uint AbiVersion = 2;
 
         [DllImport(Lib)] public static extern uint labanseg_abi_version();
         [DllImport(Lib)] public static extern IntPtr labanseg_last_error_message();
@@ -129,8 +147,8 @@ namespace Labanseg
         public static void CheckLayout()
         {
             if (labanseg_abi_version() != AbiVersion) throw new InvalidOperationException("labanseg ABI mismatch");
-            if (Marshal.SizeOf<SegmentEvent>() != 136 || Marshal.SizeOf<Segment>() != 112 ||
-                Marshal.SizeOf<StreamOptions>() != 64 || Marshal.SizeOf<SkeletonDesc>() != 40)
+            if (Marshal.SizeOf<SegmentEvent>() != 152 || Marshal.SizeOf<Segment>() != 112 ||
+                Marshal.SizeOf<StreamOptions>() != 88 || Marshal.SizeOf<SkeletonDesc>() != 40)
                 throw new InvalidOperationException("labanseg struct layout mismatch");
         }
     }
@@ -184,9 +202,11 @@ namespace Labanseg
         Handle h;
         readonly SegmentEvent[] buffer = new SegmentEvent[16];
         readonly int floats;
-        public LabansegStream(LabansegModel model, LabansegSkeleton skeleton)
+        // limbStreams: false when only the body stream's events are wanted (less work).
+        public LabansegStream(LabansegModel model, LabansegSkeleton skeleton, bool limbStreams = true)
         {
             LabansegNative.Check(LabansegNative.labanseg_stream_options_default(out var options));
+            options.LimbStreams = limbStreams ? 1 : 0;
             LabansegNative.Check(LabansegNative.labanseg_stream_create(model.H, skeleton.H, ref options, out h));
             floats = skeleton.JointCount * 3;
         }

@@ -28,8 +28,11 @@ void ULabansegComponent::BeginPlay() {
   Desc.joint_names = Names.GetData();
   Desc.parents = Parents.GetData();
   Desc.native_fps = 60.0;  // the tick rate this component expects
+  labanseg_stream_options Options;
+  labanseg_stream_options_default(&Options);
+  Options.limb_streams = 0;  // this component reports the body stream only: less work
   if (labanseg_skeleton_create(&Desc, &Skeleton) != LABANSEG_OK ||
-      labanseg_stream_create(Model, Skeleton, nullptr, &Stream) != LABANSEG_OK) {
+      labanseg_stream_create(Model, Skeleton, &Options, &Stream) != LABANSEG_OK) {
     UE_LOG(LogTemp, Error, TEXT("labanseg: %s"), UTF8_TO_TCHAR(labanseg_last_error_message()));
   }
   Xyz.SetNumZeroed(Bones.Num() * 3);
@@ -51,13 +54,23 @@ void ULabansegComponent::TickComponent(float DeltaTime, ELevelTick TickType, FAc
   size_t Count = 0;
   while (labanseg_stream_poll(Stream, Events, 16, sizeof(labanseg_event), &Count) == LABANSEG_OK && Count > 0) {
     for (size_t k = 0; k < Count; ++k) {
+      const labanseg_event& E = Events[k];
+      if (E.stream != LABANSEG_STREAM_BODY) continue;
       FLabansegMotion M;
-      M.StartSeconds = Events[k].start_s;
-      M.EndSeconds = Events[k].end_s;
-      M.Limb = UTF8_TO_TCHAR(labanseg_limb_name(Events[k].limb));
-      for (int f = 0; f < LABANSEG_EFFORT_FACTOR_COUNT; ++f) M.Elements.Add(Events[k].element[f]);
-      M.Confidence = Events[k].confidence;
-      OnMotion.Broadcast(M);
+      M.MotionId = E.motion;
+      M.StartSeconds = E.start_s;
+      M.EndSeconds = E.end_s;
+      M.Limb = UTF8_TO_TCHAR(labanseg_limb_name(E.limb));
+      if (E.kind == LABANSEG_EVENT_STARTED) {
+        OnMotionStarted.Broadcast(M);
+      } else if (E.kind == LABANSEG_EVENT_CANCELLED) {
+        OnMotionCancelled.Broadcast(M);
+      } else {  // LABANSEG_EVENT_ENDED: final
+        for (int f = 0; f < LABANSEG_EFFORT_FACTOR_COUNT; ++f) M.Elements.Add(E.element[f]);
+        M.Confidence = E.confidence;
+        M.LatencySeconds = E.latency_s;
+        OnMotion.Broadcast(M);
+      }
     }
   }
 }

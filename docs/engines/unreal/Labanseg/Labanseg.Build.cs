@@ -2,7 +2,7 @@
 // NOT BUILT HERE (no Unreal Engine in this repository's CI). Layout in a project or plugin:
 //   Source/ThirdParty/Labanseg/Labanseg.Build.cs     this file
 //   Source/ThirdParty/Labanseg/include/labanseg/labanseg.h
-//   Source/ThirdParty/Labanseg/lib/Linux/liblabanseg.so.1   (cmake --install output)
+//   Source/ThirdParty/Labanseg/lib/Linux/liblabanseg.so.2   (cmake --install output)
 //   Source/ThirdParty/Labanseg/lib/Win64/labanseg.dll + labanseg.lib
 // A game module lists "Labanseg" in PublicDependencyModuleNames (see LabansegComponent.*).
 using System.IO;
@@ -23,8 +23,8 @@ public class Labanseg : ModuleRules
         }
         else if (Target.Platform == UnrealTargetPlatform.Linux)
         {
-            PublicAdditionalLibraries.Add(Path.Combine(LibDir, "liblabanseg.so.1"));
-            RuntimeDependencies.Add("$(BinaryOutputDir)/liblabanseg.so.1", Path.Combine(LibDir, "liblabanseg.so.1"));
+            PublicAdditionalLibraries.Add(Path.Combine(LibDir, "liblabanseg.so.2"));
+            RuntimeDependencies.Add("$(BinaryOutputDir)/liblabanseg.so.2", Path.Combine(LibDir, "liblabanseg.so.2"));
         }
         // The model file ships as a non-UFS file next to the game's content.
         RuntimeDependencies.Add("$(ProjectDir)/Content/Labanseg/effort.lsm", StagedFileType.NonUFS);
