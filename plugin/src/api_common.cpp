@@ -258,5 +258,5 @@ static_assert(LABANSEG_EFFORT_FACTOR_COUNT == kEffortFactorCount, "effort factor
 // No hidden padding: the layouts bindings (C#, ctypes, GDScript) write field by field.
 static_assert(sizeof(labanseg_event) == 152, "labanseg_event layout");
 static_assert(sizeof(labanseg_segment) == 112, "labanseg_segment layout");
-static_assert(sizeof(labanseg_stream_options) == 88, "labanseg_stream_options layout");
+static_assert(sizeof(labanseg_stream_options) == 96, "labanseg_stream_options layout");
 static_assert(sizeof(labanseg_stream_stats) == 22 * 8, "labanseg_stream_stats layout");

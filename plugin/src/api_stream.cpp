@@ -20,15 +20,16 @@ labanseg_stream_options default_options() {
   c.commit_delay_frames = o.commit_delay_frames;
   c.effort_window_frames = o.effort_window_frames;
   c.effort_after_frames = o.effort_after_frames;
-  c.ranges_per_push = o.ranges_per_push;
   c.event_capacity = o.event_capacity;
   c.scale_frames = o.scale_frames;
+  c.confidence_window = o.confidence_window;
   c.pruned_speed_threshold = o.pruned_speed_threshold;
   c.speed_sigma_s = o.speed_sigma_s;
   c.select_threshold = o.select_threshold;
   c.min_peak_speed = o.min_peak_speed;
   c.length_prior_s = o.length_prior_s;
   c.max_gap_s = o.max_gap_s;
+  c.ranges_per_second = o.ranges_per_second;
   return c;
 }
 
@@ -42,15 +43,16 @@ StreamOptions to_stream_options(const labanseg_stream_options& c) {
   o.commit_delay_frames = c.commit_delay_frames;
   o.effort_window_frames = c.effort_window_frames;
   o.effort_after_frames = c.effort_after_frames;
-  o.ranges_per_push = c.ranges_per_push;
   o.event_capacity = c.event_capacity;
   o.scale_frames = c.scale_frames;
+  o.confidence_window = c.confidence_window;
   o.pruned_speed_threshold = c.pruned_speed_threshold;
   o.speed_sigma_s = c.speed_sigma_s;
   o.select_threshold = c.select_threshold;
   o.min_peak_speed = c.min_peak_speed;
   o.length_prior_s = c.length_prior_s;
   o.max_gap_s = c.max_gap_s;
+  o.ranges_per_second = c.ranges_per_second;
   return o;
 }
 

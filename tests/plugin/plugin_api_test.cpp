@@ -190,7 +190,7 @@ TEST_CASE("plugin: versions, names and the last error are plain C data") {
   CHECK(o.commit_delay_frames == 3);
   CHECK(o.effort_window_frames == 20);
   CHECK(o.effort_after_frames == 0);
-  CHECK(o.ranges_per_push == 80);
+  CHECK(o.ranges_per_second == 9600.0);
   CHECK(o.event_capacity == 64);
   CHECK(o.pruned_speed_threshold == doctest::Approx(0.75));
   CHECK(o.select_threshold == doctest::Approx(0.5));
@@ -646,7 +646,7 @@ TEST_CASE("plugin: stream options reach the runtime: streams, limbs, commit dela
     return events;
   };
   o = defaults;
-  o.ranges_per_push = 0;
+  o.ranges_per_second = 0.0;
   const std::vector<labanseg_event> at_once = by_decoder(run(o, nullptr));
   const std::vector<labanseg_event> budgeted = by_decoder(both);
   REQUIRE(at_once.size() == budgeted.size());
@@ -661,7 +661,7 @@ TEST_CASE("plugin: stream options reach the runtime: streams, limbs, commit dela
     for (int i = 0; i < LABANSEG_EFFORT_OUTPUT_COUNT; ++i)
       CHECK(a.effort[i] == doctest::Approx(b.effort[i]).epsilon(1e-5));
   }
-  o.ranges_per_push = -1;
+  o.ranges_per_second = -1.0;
   CHECK(labanseg_stream_create(model, skeleton, &o, &none) == LABANSEG_ERROR_INVALID_ARGUMENT);
   CHECK(one_line(message()));
   CHECK(labanseg_skeleton_free(skeleton) == LABANSEG_OK);

@@ -1,7 +1,7 @@
 // Labanseg.cs — Unity (C#) binding of liblabanseg's C ABI (plugin/include/labanseg/labanseg.h,
 // ABI 2) by P/Invoke. NOT BUILT OR RUN HERE (no Unity/Mono in this repository's CI): it is
 // written field for field against labanseg.h, whose struct sizes the plugin's own static_asserts
-// pin (labanseg_event 152 bytes, labanseg_segment 112, labanseg_stream_options 88). Check with
+// pin (labanseg_event 152 bytes, labanseg_segment 112, labanseg_stream_options 96). Check with
 // Marshal.SizeOf in the Editor once (LabansegNative.CheckLayout below does it).
 //
 // Install: put liblabanseg.so (Linux), labanseg.dll (Windows) or liblabanseg.dylib (macOS) under
@@ -23,7 +23,7 @@
 // Started). Act on Ended events of the Body stream (no two overlap, as offline `labanseg
 // segment`), or of the Limb stream for per-limb reactions. An Ended comes about 0.33 s after the
 // motion ends at the defaults: 7 frames (30 Hz) of feature lag + CommitDelayFrames (3); a larger
-// CommitDelayFrames or EffortAfterFrames is closer to offline and later, RangesPerPush spreads the
+// CommitDelayFrames or EffortAfterFrames is closer to offline and later, RangesPerSecond spreads the
 // work over pushes (0 = all at once) without changing the events.
 //
 // Unity is left-handed, Y up; the method only needs Y up and consistent units (it normalises the
@@ -64,9 +64,9 @@ namespace Labanseg
         public int Limbs;            // 0 arms and legs when the legs are mapped, else arms; 2; 4
         public int LimbStreams, BodyStream;  // 1/0: per-limb decoders, the body decoder
         public int CommitDelayFrames, EffortWindowFrames, EffortAfterFrames;  // 30 Hz frames
-        public int RangesPerPush;    // work budget per push, 0 = none
-        public int EventCapacity, ScaleFrames;
+        public int EventCapacity, ScaleFrames, ConfidenceWindow;
         public double PrunedSpeedThreshold, SpeedSigmaS, SelectThreshold, MinPeakSpeed, LengthPriorS, MaxGapS;
+        public double RangesPerSecond;  // work budget, shifted ranges per second of input; 0 = none
     }
 
     [StructLayout(LayoutKind.Sequential)]
@@ -148,7 +148,7 @@ namespace Labanseg
         {
             if (labanseg_abi_version() != AbiVersion) throw new InvalidOperationException("labanseg ABI mismatch");
             if (Marshal.SizeOf<SegmentEvent>() != 152 || Marshal.SizeOf<Segment>() != 112 ||
-                Marshal.SizeOf<StreamOptions>() != 88 || Marshal.SizeOf<SkeletonDesc>() != 40)
+                Marshal.SizeOf<StreamOptions>() != 96 || Marshal.SizeOf<SkeletonDesc>() != 40)
                 throw new InvalidOperationException("labanseg struct layout mismatch");
         }
     }

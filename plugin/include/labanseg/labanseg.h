@@ -217,15 +217,17 @@ typedef struct labanseg_stream_options {
   int32_t commit_delay_frames;   /* ENDED waits for candidates ending this much later (3) */
   int32_t effort_window_frames;  /* Effort window around each boundary, 0 = terms off (20) */
   int32_t effort_after_frames;   /* frames of that window after a boundary; delays scores (0) */
-  int32_t ranges_per_push;       /* work budget per push in shifted ranges, 0 = no budget (80) */
   int32_t event_capacity;        /* events kept between polls, oldest dropped (64) */
   int32_t scale_frames;          /* frames whose median body scale is kept (30) */
+  int32_t confidence_window;     /* recent candidates an ENDED's confidence ranks against (2048) */
   double pruned_speed_threshold; /* body units/s; speed minima below it are boundaries (0.75) */
   double speed_sigma_s;          /* smoothing of that speed, seconds (0.05) */
   double select_threshold;       /* pair score a segment must pass, score units (0.5) */
   double min_peak_speed;         /* body units/s a limb must reach inside a segment (2) */
   double length_prior_s;         /* the typical motion length of the length term, s (1.5) */
   double max_gap_s;              /* a longer timestamp gap ends the stream (0.5 s) */
+  double ranges_per_second;      /* work budget in shifted ranges per second of input (9600: ~80
+                                    a push at 120 Hz, ~0.75 ms); 0 = no budget */
 } labanseg_stream_options;
 
 /* Fills `out` with the defaults (struct_size included). */
@@ -301,7 +303,7 @@ typedef struct labanseg_stream_stats {
   uint64_t wrong_size_frames, nonfinite_timestamps, invalid_frames, frames_before_first_valid;
   uint64_t repeated_timestamps, out_of_order_timestamps, dropped_frames, stream_restarts;
   uint64_t candidates_evaluated, candidates_skipped;
-  uint64_t candidates_queued_max; /* most candidates waiting at once (ranges_per_push) */
+  uint64_t candidates_queued_max; /* most candidates waiting at once (ranges_per_second) */
   uint64_t catch_ups;             /* boundaries finished past the budget: the queue fell behind */
   uint64_t events_confirmed, events_dropped, events_suppressed;
   uint64_t motions_started, motions_ended, motions_cancelled; /* both streams summed */

@@ -104,7 +104,7 @@ struct ScoredCandidate {
   bool eligible = false; // reaches min_peak_speed
 };
 
-// A boundary whose candidates wait for evaluation (candidates_per_push), in the order they
+// A boundary whose candidates wait for evaluation (ranges_per_second), in the order they
 // became ready.
 struct QueuedBoundary {
   int limb_index = 0;

@@ -29,10 +29,11 @@
 // after that frame, or when no segment can hold it any more (a longest segment later). Every
 // event depends on the frames only, not on when the work ran.
 //
-// Latency. A candidate ending at b is scored max(Rs + 2, s + 2) 30 Hz frames after b (Rs = the
-// speed smoothing radius, 5 at 0.05 s; s = the model's max shift: 7 frames with the shipped
-// model), and committed commit_delay_frames later: 10 frames (0.33 s) at the defaults, plus up
-// to one input frame (minimum_latency_frames()). Differences from offline, in docs/runtime.md:
+// Latency. A candidate ending at b is scored max(Rs + 2, s + 2 + A) 30 Hz frames after b (Rs =
+// the speed smoothing radius, 5 at 0.05 s; s = the model's max shift, 5 for the shipped model;
+// A = effort_after_frames, 0), and committed commit_delay_frames later: 10 frames (0.33 s) at
+// the defaults, plus up to one input frame and the wait in the work queue
+// (minimum_latency_frames() gives the fixed part). Differences from offline, in docs/runtime.md:
 //  - the terms' mean and spread are running estimates over the candidates seen so far, not
 //    the take's; the effort_change and effort_contrast terms are left out;
 //  - a committed segment is never revised: offline may prefer a longer one seen later;
