@@ -93,7 +93,8 @@ void cancel(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream);
 // activity began; when it lies after that frame the motion was not kept (`cancelled`: nothing
 // can hold that frame any more) and the segment is a motion of its own (`started`, `ended`).
 void report_ended(StreamContextState& ctx, OpenMotion& motion, SegmentStream stream, const ScoredCandidate& c) {
-  if (motion.open && motion.active < c.start) cancel(ctx, motion, stream);
+  // (A cancel may open the motion that was pending: it may need cancelling too.)
+  while (motion.open && motion.active < c.start) cancel(ctx, motion, stream);
   std::uint32_t id = 0;
   if (motion.open && motion.active <= c.end) {
     id = motion.id;
