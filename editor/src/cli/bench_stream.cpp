@@ -58,7 +58,7 @@ PushTimes time_take(const EffortModel& model, const Take& take, const StreamOpti
     t.us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
   for (double us : t.us) t.total_s += us * 1e-6;
-  if (std::getenv("BENCH_STREAM_WORST")) {
+  if (std::getenv("BENCH_STREAM_WORST")) {  // diagnosis: which pushes make the max (their index)
     std::vector<std::size_t> order(t.us.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return t.us[x] > t.us[y]; });

@@ -45,8 +45,9 @@ const Command kCommands[] = {
      "                   a library of takes (files, folders, manifests): segments JSON per take, DIR/summary.csv/.json; resumable, sharded (docs/batch.md)",
      1},
     {"stream-eval", labanseg::cli::run_stream_eval,
-     "stream-eval TAKE... [--truth CSV] | stream-eval --suite FILE [--source NAME]  [--model MODEL] [--params FILE] [--commit-delay N]\n"
-     "                   [--ranges-per-second N] [--effort-after N] [--tolerance S]   the runtime stream's events against offline lma (docs/runtime.md)"},
+     "stream-eval (TAKE... [--truth CSV] | --suite FILE [--source NAME]) [--model MODEL] [--params FILE] [--commit-delay N] "
+     "[--effort-after N] [--ranges-per-second N] [--tolerance S] [--list] [--offline-moments] [--scale-frames N] [--warmup N]   "
+     "the runtime stream's events against offline lma (docs/runtime.md)"},
 };
 
 void print_help() {
