@@ -26,13 +26,13 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <string_view>
 #include <thread>
 #include <vector>
 
 #include "labanseg/authoring/effort/effort_model_builder.h"
+#include "labanseg/authoring/effort/shipped_model.h"
 #include "labanseg/authoring/effort/synthetic_effort_model.h"
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_loader.h"
@@ -73,17 +73,18 @@ std::string effort_words(const SegmentEvent& e) {
   return words;
 }
 
-// The shipped model, as the CLI finds it (editor/src/cli/effort_model_path.cpp): under the
-// working folder, else in the source tree this sample was built from.
+// The shipped model, found as the CLI finds it (shipped_model.h).
 std::string shipped_model_path() {
-  const std::string relative = "assets/models/effort.lsm";
-  if (std::filesystem::exists(relative)) return relative;
 #ifdef LABANSEG_SOURCE_DIR
-  const std::string in_source = std::string(LABANSEG_SOURCE_DIR) + "/" + relative;
-  if (std::filesystem::exists(in_source)) return in_source;
+  const std::string found = find_shipped_effort_model(LABANSEG_SOURCE_DIR);
+#else
+  const std::string found = find_shipped_effort_model(nullptr);
 #endif
-  throw InputError("no Effort model at " + relative +
-                   " (pass --model FILE, or --untrained for demonstration weights)");
+  if (found.empty()) {
+    throw InputError(std::string("no Effort model at ") + kShippedEffortModel +
+                     " (pass --model FILE, or --untrained for demonstration weights)");
+  }
+  return found;
 }
 
 struct Args {
