@@ -90,13 +90,6 @@ int IntervalDecoder::traceback() const {
   return n;
 }
 
-int IntervalDecoder::peek(DecodedInterval* out, int out_capacity) const {
-  const int n = traceback();
-  int written = 0;
-  for (int k = n - 1; k >= 0 && written < out_capacity; --k) out[written++] = stored(trace_[static_cast<std::size_t>(k)]);
-  return written;
-}
-
 int IntervalDecoder::commit(int horizon, DecodedInterval* out, int out_capacity) {
   const int n = traceback();
   int written = 0;

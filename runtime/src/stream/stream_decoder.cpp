@@ -175,8 +175,7 @@ void close_frame(StreamContextState& ctx, IntervalDecoder& decoder, OpenMotion& 
 
 void finish_track(StreamContextState& ctx, IntervalDecoder& decoder, OpenMotion& motion, SegmentStream stream) {
   close_frame(ctx, decoder, motion, stream, decoder.frontier(), true);
-  if (motion.open) cancel(ctx, motion, stream);
-  if (motion.open) cancel(ctx, motion, stream);  // a pending motion it opened
+  while (motion.open) cancel(ctx, motion, stream);  // and the pending motion a cancel opens
 }
 
 void decode_limb(StreamContextState& ctx, int limb_index, bool finishing) {

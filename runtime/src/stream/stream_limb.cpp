@@ -123,9 +123,8 @@ void queue_ready_boundaries(StreamContextState& ctx, int limb_index, bool all) {
   const StreamDefinition& def = *ctx.definition;
   StreamLimbState& limb = ctx.limbs[limb_index];
   while (limb.next_to_queue < limb.boundaries.end()) {
-    Boundary& b = limb.boundaries[limb.next_to_queue];
+    const Boundary& b = limb.boundaries[limb.next_to_queue];
     if (!all && b.frame + def.ready_lag > limb.frame_count - 1) break;
-    b.queued = true;
     ctx.queue.push_back() = QueuedBoundary{limb_index, limb.next_to_queue};
     ++limb.next_to_queue;
   }

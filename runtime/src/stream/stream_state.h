@@ -70,7 +70,6 @@ struct LimbSample {
 // frame) and how far the evaluation of the candidates ending there got.
 struct Boundary {
   int frame = 0;              // 30 Hz frame of the stream
-  bool queued = false;        // in the evaluation queue
   // Its evaluation, one step at a time (ranges_per_second): 0 not begun; 1 starts and window
   // set, the bank prepared; 2 the Effort window before done; 3 after_short done; 4 the earlier
   // boundaries' `after` windows this window holds done: candidates.

@@ -58,8 +58,6 @@ class IntervalDecoder {
   // Commits the best set's intervals ending <= horizon (not yet committed), oldest first, into
   // `out` (up to out_capacity; the rest stay uncommitted); returns how many.
   int commit(int horizon, DecodedInterval* out, int out_capacity);
-  // The best set's uncommitted intervals as of now, oldest first (a look, nothing committed).
-  int peek(DecodedInterval* out, int out_capacity) const;
   // Closes nothing more and commits the whole best set (as commit(frontier())).
   int finish(DecodedInterval* out, int out_capacity) { return commit(frontier_, out, out_capacity); }
 
