@@ -27,6 +27,10 @@ CALIBRATED = {"pruned_speed_fraction": 0.3, "min_peak_speed": 0, "min_peak_fract
 LENGTH_PRIOR = {"w_length": 1, "length_prior_s": "learned", "max_length_s": 6}
 NO_CALIBRATION = ["pruned_speed_fraction", "min_peak_fraction"]
 NO_LENGTH = ["w_length"]
+# Behaviour candidates (method_lma.cpp, activity_change.h): off in every other row (their
+# parameters are not tuned unless freed). The start: peaks at half the take's largest novelty,
+# a behaviour worth one z-score.
+BEHAVIOURS = {"behaviour_fraction": 0.5, "behaviour_score": 1.0}
 VARIANTS = [
     ("lma_before", {}, ["--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
      "`lma` as it was before this benchmark (hand-chosen pair weights, absolute thresholds, 3.33 s cap)"),
@@ -37,6 +41,10 @@ VARIANTS = [
     ("lma_learned_weights", {}, ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
      "pair-score weights learned from the tuning sources' truth (logistic regression)"),
     ("lma_all", dict(CALIBRATED, **LENGTH_PRIOR), ["--learn-pair-weights"], "all three changes"),
+    ("lma_behaviours", BEHAVIOURS,
+     ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(BEHAVIOURS)],
+     "learned weights and behaviour candidates: the stretches between the take's activity changes (whole-body "
+     "novelty peaks), one motion whatever their length"),
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).

@@ -49,6 +49,16 @@ if "$bin" tune --suite "$suite" --method velocity --params "$tmp/start.json" --f
    python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['params']['peak_speed'] == 7" "$tmp/f.json"; then
   ok; else fail "tune --fixed: $(cat "$tmp/out" "$tmp/err")"; fi
 model="$root/assets/models/effort.lsm"
+# --free tunes a parameter that is not tuned by default (lma's behaviour candidates).
+if [ -f "$model" ]; then
+  echo '{"method": "lma", "params": {"behaviour_fraction": 0.5}}' > "$tmp/b.json"
+  if "$bin" tune --suite "$suite" --method lma --model "$model" --params "$tmp/b.json" \
+       --free behaviour_fraction,behaviour_score --max-evaluations 4 --out "$tmp/b_out.json" > "$tmp/out" 2> "$tmp/err" &&
+     grep -q "behaviour_fraction .*(freed)" "$tmp/out" && grep -q "max_length_s .*(not tuned)" "$tmp/out"; then
+    ok; else fail "tune --free: $(cat "$tmp/out" "$tmp/err")"; fi
+fi
+expect_error "--free: method velocity has no parameter 'nope'" tune --suite "$suite" --method velocity --free nope \
+  --out "$tmp/x.json"
 if [ -f "$model" ]; then
   if "$bin" tune --suite "$suite" --method lma --model "$model" --learn-pair-weights --max-evaluations 3 \
        --out "$tmp/l.json" > "$tmp/out" 2> "$tmp/err" &&

@@ -27,7 +27,7 @@ const Command kCommands[] = {
     {"eval", labanseg::cli::run_eval,
      "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--roles FILE.json] [--json] [--chart FILE.png] [--downstream] | eval --suite FILE [--source NAME] ... | eval --list-features   Table 3 (and 4): methods against manual segments"},
     {"tune", labanseg::cli::run_tune,
-     "tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S] [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json] [--roles FILE.json] [--fixed NAME,...] | tune --suite FILE [--hold-out NAME | --source NAME] ...   grid descent of a method's granularity parameters (over takes, or a benchmark suite's sources)"},
+     "tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S] [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json] [--roles FILE.json] [--fixed NAME,...] [--free NAME,...] | tune --suite FILE [--hold-out NAME | --source NAME] ...   grid descent of a method's granularity parameters (over takes, or a benchmark suite's sources)"},
     {"chain", labanseg::cli::run_chain,
      "chain CLIP... --out TAKE.bvh --truth FILE.csv [--seed N] [--transition S] [--min-hold S] [--max-hold S] [--no-resample] [--quiet]   one take from clips of one skeleton, spans as truth"},
     {"make-sample", labanseg::cli::run_make_sample,

@@ -56,7 +56,7 @@ int run_tune(int argc, char** argv) {
   const Args args(lists.argc(), lists.argv(), 1, {"--learn-pair-weights"});
   args.allow_only(
       {"--method", "--out", "--tolerance", "--max-evaluations", "--model", "--threads", "--params", "--suite",
-       "--hold-out", "--source", "--roles", "--fixed",
+       "--hold-out", "--source", "--roles", "--fixed", "--free",
        "--learn-pair-weights"});
   if (!args.has("--method")) throw UsageError{"--method M is required"};
   if (!args.has("--out")) throw UsageError{"--out PARAMS.json is required"};
@@ -68,10 +68,14 @@ int run_tune(int argc, char** argv) {
   if (max_eval < 1 || max_eval > 100000)
     throw UsageError{"--max-evaluations must be in [1, 100000]"};
   options.max_evaluations = static_cast<int>(max_eval);
-  if (args.has("--fixed")) {  // NAME,...: tuned parameters that stay at their start value
-    std::stringstream fixed_list(args.value("--fixed"));
-    for (std::string name; std::getline(fixed_list, name, ',');) {
-      if (!name.empty()) options.fixed.push_back(name);
+  // --fixed NAME,...: tuned parameters that stay at their start value; --free NAME,...:
+  // parameters not tuned by default that this run tunes.
+  for (const auto& [flag, names_out] : {std::pair<const char*, std::vector<std::string>*>{"--fixed", &options.fixed},
+                                        std::pair<const char*, std::vector<std::string>*>{"--free", &options.freed}}) {
+    if (!args.has(flag)) continue;
+    std::stringstream list(args.value(flag));
+    for (std::string name; std::getline(list, name, ',');) {
+      if (!name.empty()) names_out->push_back(name);
     }
   }
 
@@ -84,10 +88,13 @@ int run_tune(int argc, char** argv) {
   EffortModel model;
   const MethodContext context = method_context(args, names, model);
   const auto method = make_method(names.front());
-  for (const std::string& name : options.fixed) {
-    const std::vector<ParamSpec> specs = method->params();
-    if (std::none_of(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == name; }))
-      throw UsageError{"--fixed: method " + method->name() + " has no parameter '" + name + "'"};
+  const std::vector<ParamSpec> specs = method->params();
+  for (const auto& [flag, listed] : {std::pair<const char*, const std::vector<std::string>*>{"--fixed", &options.fixed},
+                                     std::pair<const char*, const std::vector<std::string>*>{"--free", &options.freed}}) {
+    for (const std::string& name : *listed) {
+      if (std::none_of(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == name; }))
+        throw UsageError{std::string(flag) + ": method " + method->name() + " has no parameter '" + name + "'"};
+    }
   }
   // --params FILE: the descent starts there (and parameters that are not tuned stay there).
   MethodParams start;
@@ -133,11 +140,15 @@ int run_tune(int argc, char** argv) {
                 f.method.c_str(), sources.size(), source_names.c_str(), options.tolerance_s, r.start_score, r.score,
                 r.evaluations);
   }
+  auto listed = [](const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
   for (const ParamSpec& p : method->params()) {
-    std::printf("  %-18s %-10g %s%s\n", p.name.c_str(), r.params.at(p.name), p.unit.c_str(),
-                !p.tuned ? "  (not tuned)"
-                : std::find(options.fixed.begin(), options.fixed.end(), p.name) != options.fixed.end() ? "  (fixed)"
-                                                                                                     : "");
+    const char* note = listed(options.fixed, p.name)                  ? "  (fixed)"
+                       : !p.tuned && !listed(options.freed, p.name) ? "  (not tuned)"
+                       : !p.tuned                                    ? "  (freed)"
+                                                                     : "";
+    std::printf("  %-18s %-10g %s%s\n", p.name.c_str(), r.params.at(p.name), p.unit.c_str(), note);
   }
   std::printf("wrote %s\n", args.value("--out").c_str());
   return 0;

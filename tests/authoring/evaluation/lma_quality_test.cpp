@@ -3,12 +3,14 @@
 // above the others better than the paper's deviation does; and `lma`'s segments are valid.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
 
 #include "labanseg/authoring/effort/effort_model_builder.h"
 #include "labanseg/authoring/evaluation/evaluation.h"
+#include "labanseg/authoring/segmentation/activity_change.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "test_data.h"
 
@@ -106,4 +108,40 @@ TEST_CASE("lma: the shared instance's cache answers a decoder change exactly as 
   CHECK(same(decoded, fresh->segment(input, b)));
   CHECK(same(reanalysed, fresh->segment(input, c)));
   CHECK(same(shared->segment(input, a), first));
+}
+
+TEST_CASE("lma: behaviour candidates join the decoder as whole stretches between activity changes") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::optional<EffortModel> default_model = load_default_model();
+  if (!default_model) return;
+  const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
+  SegmentationInput input;
+  input.take = &take.take;
+  input.tracks = &take.tracks;
+  input.effort_model = &*default_model;
+  input.threads = 2;
+  const auto lma = make_method("lma");
+  const std::vector<Segment> off = lma->segment(input, resolve_params(*lma, {}));
+  // Worth far more than any pair: the decoder takes behaviours wherever the gate lets it.
+  const std::vector<Segment> on =
+      lma->segment(input, resolve_params(*lma, {{"behaviour_fraction", 0.5}, {"behaviour_score", 6.0}}));
+  const std::vector<int> peaks = novelty_peaks(activity_novelty(pose_descriptors(take.tracks), 30), 0.5, 60);
+  const int last = take.tracks.frame_count() - 1;
+  auto at_change = [&](int f) {
+    return f == 0 || f == last || std::find(peaks.begin(), peaks.end(), f) != peaks.end();
+  };
+  int long_ones = 0;
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    if (i > 0) CHECK(on[i].start_frame30 >= on[i - 1].end_frame30);
+    CHECK(on[i].has_effort);
+    if (on[i].end_frame30 - on[i].start_frame30 + 1 > 100) {  // longer than any pair candidate (3.33 s)
+      ++long_ones;
+      CHECK(at_change(on[i].start_frame30));
+      CHECK(at_change(on[i].end_frame30));
+    }
+  }
+  MESSAGE("86_01: " << off.size() << " segments without behaviour candidates, " << on.size() << " with ("
+                    << long_ones << " longer than 3.33 s); " << peaks.size() << " activity changes");
+  CHECK(long_ones >= 2);
+  for (const Segment& s : off) CHECK(s.end_frame30 - s.start_frame30 + 1 <= 100);
 }

@@ -20,7 +20,8 @@ TuneResult tune_params(const SegmentationMethod& method, const MethodParams& sta
   std::vector<ParamSpec> tuned;
   for (const ParamSpec& p : method.params()) {
     const bool fixed = std::find(options.fixed.begin(), options.fixed.end(), p.name) != options.fixed.end();
-    if (p.tuned && !fixed && p.step > 0.0 && p.max_value > p.min_value) tuned.push_back(p);
+    const bool freed = std::find(options.freed.begin(), options.freed.end(), p.name) != options.freed.end();
+    if ((p.tuned || freed) && !fixed && p.step > 0.0 && p.max_value > p.min_value) tuned.push_back(p);
   }
   std::map<std::vector<double>, double> cache;  // tuned values -> objective
   TuneResult result;

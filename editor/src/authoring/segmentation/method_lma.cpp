@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "labanseg/authoring/io/input_error.h"
+#include "labanseg/authoring/segmentation/activity_change.h"
 #include "labanseg/authoring/segmentation/interval_decoder.h"
 #include "labanseg/authoring/segmentation/limb_signals.h"
 #include "labanseg/authoring/segmentation/lma_segmenter.h"
@@ -148,11 +149,23 @@ class ScoredLmaMethod : public SegmentationMethod {
     specs.push_back(arm);
     specs.push_back({"merge_threshold_s", 0.3, 0.0, 1.5, 0.1, "s",
                      "decoder 0: segments of two limbs whose both boundaries are this close become their average"});
+    // Not tuned unless a run frees them (tune --free): docs/benchmark.md ablates them.
+    ParamSpec behaviour{"behaviour_fraction", 0.0, 0.0, 1.0, 0.1, "of the take's largest novelty",
+                        "decoder 1: when > 0, the stretches between the take's activity changes (novelty peaks at or "
+                        "above this fraction, activity_change.h) are candidates too, one motion whatever their length"};
+    behaviour.tuned = false;
+    specs.push_back(behaviour);
+    ParamSpec behaviour_score{"behaviour_score", 1.0, -2.0, 6.0, 0.5, "score units (as the pair score)",
+                              "decoder 1: a behaviour candidate's score when its ends stand out fully (scaled by how "
+                              "much the weaker end's novelty peak exceeds any peak inside it)"};
+    behaviour_score.tuned = false;
+    specs.push_back(behaviour_score);
     return specs;
   }
 
   std::vector<Segment> segment(const SegmentationInput& input, const MethodParams& params) const override {
-    return decode(score_limbs(input, params), params, nullptr);
+    const std::vector<LimbScore> limbs = score_limbs(input, params);
+    return decode(input, limbs, behaviour_candidates(input, params, limbs), params, nullptr);
   }
 
   std::vector<ScoredPair> candidate_pairs(const SegmentationInput& input,
@@ -170,7 +183,7 @@ class ScoredLmaMethod : public SegmentationMethod {
                                        std::vector<Segment>* segments) const {
     std::vector<LimbScore> limbs = score_limbs(input, params);
     std::vector<std::vector<Segment>> per_limb;
-    const std::vector<Segment> merged = decode(limbs, params, &per_limb);
+    const std::vector<Segment> merged = decode(input, limbs, behaviour_candidates(input, params, limbs), params, &per_limb);
     if (segments != nullptr) *segments = merged;
     std::vector<LmaLimbAnalysis> out;
     for (std::size_t k = 0; k < limbs.size(); ++k) {
@@ -597,6 +610,116 @@ class ScoredLmaMethod : public SegmentationMethod {
     return param(params, "min_peak_fraction") * scale;
   }
 
+  // A stretch between two activity changes (activity_change.h) as one candidate motion of the
+  // limb that moves most in it, with the Effort of that limb over the stretch.
+  struct BehaviourCandidate {
+    Segment segment;
+    double score = 0.0;  // as the pair score: compared with select_threshold by the decoder
+  };
+  // Behaviour candidates join a boundary to the next ones up to this many boundaries on (a weak
+  // change inside a motion costs the candidate that skips it its inner peak's strength).
+  static constexpr int kBehaviourReach = 3;
+  static constexpr int kBehaviourHalfWidthFrames = 30;  // 1 s at 30 Hz: the novelty kernel's half-width
+  static constexpr int kBehaviourMinGapFrames = 60;     // 2 s: the closest two activity changes
+  static constexpr int kBehaviourMaxFrames = 600;       // 20 s: the longest behaviour candidate
+
+  // The take's novelty curve (cached per track: it depends on the frames only).
+  std::shared_ptr<const std::vector<double>> novelty_for(const BodyTracks& tracks) const {
+    double print = 0.0;
+    for (std::size_t f = 0; f < tracks.body.size(); f += 97) {
+      print += double(tracks.body[f][JointRole::kRightWrist].x) * 1.3 + double(tracks.body[f][JointRole::kHead].y);
+    }
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    for (const NoveltyEntry& e : novelty_cache_) {
+      if (e.tracks == &tracks && e.frames == tracks.body.size() && e.fingerprint == print) return e.novelty;
+    }
+    auto novelty = std::make_shared<const std::vector<double>>(
+        activity_novelty(pose_descriptors(tracks), kBehaviourHalfWidthFrames));
+    novelty_cache_.push_back({&tracks, tracks.body.size(), print, novelty});
+    if (novelty_cache_.size() > kNoveltyEntries) novelty_cache_.erase(novelty_cache_.begin());
+    return novelty;
+  }
+
+  // behaviour_fraction > 0 and decoder 1: every stretch from a boundary (the take's ends and its
+  // novelty peaks) to one of the next kBehaviourReach, 1-20 s long, across no long gap, in which
+  // some limb passes the activity gate. Its score is behaviour_score times the weaker end's peak
+  // (relative to the largest; the take's ends count 1) less the strongest peak inside.
+  std::vector<BehaviourCandidate> behaviour_candidates(const SegmentationInput& input, const MethodParams& params,
+                                                       const std::vector<LimbScore>& limbs) const {
+    const double fraction = param(params, "behaviour_fraction");
+    if (fraction <= 0.0 || param(params, "decoder") < 0.5 || limbs.empty()) return {};
+    const BodyTracks& tracks = require_tracks(input, name());
+    const int n = tracks.frame_count();
+    const std::shared_ptr<const std::vector<double>> novelty = novelty_for(tracks);
+    const double top = *std::max_element(novelty->begin(), novelty->end());
+    if (top <= 0.0) return {};
+    std::vector<int> bounds = {0};
+    for (int p : novelty_peaks(*novelty, fraction, kBehaviourMinGapFrames)) bounds.push_back(p);
+    bounds.push_back(n - 1);
+    auto strength = [&](std::size_t b) {
+      return b == 0 || b + 1 == bounds.size() ? 1.0 : (*novelty)[static_cast<std::size_t>(bounds[b])] / top;
+    };
+    const LmaOptions options = limb_analysis_options(input, params, tracks);
+    std::vector<std::vector<double>> speeds;
+    for (const LimbScore& l : limbs) speeds.push_back(distal_speed(limb_frames(tracks, l.limb), 30.0, options.speed_sigma_s));
+    const double gate = activity_gate(limbs, params);
+    std::vector<BehaviourCandidate> out;
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+      double inner = 0.0;
+      for (std::size_t j = i + 1; j < bounds.size() && j <= i + kBehaviourReach; ++j) {
+        if (j > i + 1) inner = std::max(inner, strength(j - 1));
+        const int first = bounds[i], last = bounds[j];
+        if (last - first + 1 > kBehaviourMaxFrames) break;
+        if (last - first + 1 < kMinSegmentFrames || overlaps_gap(first, last, options.gaps)) continue;
+        std::size_t carrier = 0;
+        double carrier_peak = -1.0;
+        for (std::size_t k = 0; k < speeds.size(); ++k) {
+          const double peak = *std::max_element(speeds[k].begin() + first, speeds[k].begin() + last + 1);
+          if (peak > carrier_peak) carrier = k, carrier_peak = peak;
+        }
+        if (carrier_peak < gate) continue;
+        BehaviourCandidate b;
+        b.segment.start_frame30 = first;
+        b.segment.end_frame30 = last;
+        b.segment.limb = limb_name(limbs[carrier].limb);
+        const double stands_out = std::min(strength(i), strength(j)) - inner;
+        b.segment.confidence = std::clamp(stands_out, 0.0, 1.0);
+        b.score = param(params, "behaviour_score") * stands_out;
+        out.push_back(b);
+      }
+    }
+    return out;
+  }
+
+  // The Effort of a behaviour segment: the shift ensemble of its limb over the whole stretch.
+  static void behaviour_effort(const SegmentationInput& input, const MethodParams& params, Segment& segment) {
+    const BodyTracks& tracks = *input.tracks;
+    for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
+      if (limb_name(limb) != segment.limb) continue;
+      const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
+      FeatureBank bank;
+      prepare_limb_bank(*input.effort_model, frames, bank);
+      const CandidateSpan span{segment.start_frame30, segment.end_frame30};
+      EnsembleOptions eo;
+      EnsembleResult r;
+      if (evaluate_shift_ensemble(*input.effort_model, bank, Span<const CandidateSpan>(&span, 1), eo, r) != Status::kOk) {
+        return;  // too short for the ensemble's shifts: the segment keeps no Effort
+      }
+      segment.has_effort = true;
+      std::copy(r.mean_outputs.begin(), r.mean_outputs.begin() + kEffortOutputCount, segment.effort.begin());
+      return;
+    }
+  }
+
+  struct NoveltyEntry {
+    const BodyTracks* tracks = nullptr;
+    std::size_t frames = 0;
+    double fingerprint = 0.0;
+    std::shared_ptr<const std::vector<double>> novelty;
+  };
+  static constexpr std::size_t kNoveltyEntries = 64;  // the tuner's suite: 28 takes
+  mutable std::vector<NoveltyEntry> novelty_cache_;
+
   mutable std::mutex cache_mutex_;
   mutable std::vector<CacheEntry> cache_;
   mutable std::vector<std::shared_ptr<FeatureCacheSlot>> feature_caches_;
@@ -618,7 +741,9 @@ class ScoredLmaMethod : public SegmentationMethod {
     return seg;
   }
 
-  std::vector<Segment> decode(const std::vector<LimbScore>& limbs, const MethodParams& params,
+  // `behaviours`: behaviour_candidates() for `input`, which gives the chosen ones their Effort.
+  std::vector<Segment> decode(const SegmentationInput& input, const std::vector<LimbScore>& limbs,
+                              const std::vector<BehaviourCandidate>& behaviours, const MethodParams& params,
                               std::vector<std::vector<Segment>>* per_limb_out) const {
     std::vector<std::vector<Segment>> per_limb(limbs.size());
     std::vector<Segment> out;
@@ -635,8 +760,22 @@ class ScoredLmaMethod : public SegmentationMethod {
           source.push_back({k, c});
         }
       }
+      const std::size_t pairs = intervals.size();
+      for (const BehaviourCandidate& b : behaviours) {
+        intervals.push_back({b.segment.start_frame30, b.segment.end_frame30, b.score - threshold});
+      }
       for (int i : best_interval_set(intervals)) {
-        const auto [k, c] = source[static_cast<std::size_t>(i)];
+        const std::size_t chosen = static_cast<std::size_t>(i);
+        if (chosen >= pairs) {
+          Segment b = behaviours[chosen - pairs].segment;
+          behaviour_effort(input, params, b);
+          out.push_back(b);
+          for (std::size_t k = 0; k < limbs.size(); ++k) {
+            if (limb_name(limbs[k].limb) == b.limb) per_limb[k].push_back(b);
+          }
+          continue;
+        }
+        const auto [k, c] = source[chosen];
         out.push_back(make_segment(limbs[k], c));
         per_limb[k].push_back(out.back());
       }

@@ -15,7 +15,8 @@
 //    looks across it (issue 6: `lma`'s select_threshold has a narrow peak at 3 behind a
 //    flat 0-2.5). The sweep only accepts strict gains, so it never ends below the descent.
 // Both stop after `max_evaluations` distinct objective evaluations. Parameters with
-// `tuned == false`, and those named in TuneOptions::fixed, never move.
+// `tuned == false` (unless named in TuneOptions::freed), and those named in TuneOptions::fixed,
+// never move.
 #pragma once
 
 #include <functional>
@@ -35,6 +36,9 @@ struct TuneOptions {
   // Tuned parameters held at their start value anyway (an ablation row that keeps an option
   // off: `labanseg tune --fixed NAME,...`).
   std::vector<std::string> fixed;
+  // Parameters not tuned by default that this run tunes (an ablation row that switches an
+  // option on and lets the tuner set it: `labanseg tune --free NAME,...`).
+  std::vector<std::string> freed;
 };
 
 constexpr int kMaxLinePoints = 32;  // values per parameter in one line-search sweep
