@@ -22,5 +22,6 @@ int run_export(int argc, char** argv);
 int run_chain(int argc, char** argv);
 int run_batch(int argc, char** argv);
 int run_stream_eval(int argc, char** argv);
+int run_behaviours(int argc, char** argv);
 
 }  // namespace labanseg::cli

@@ -19,8 +19,8 @@ namespace {
 
 void print_summary(const SegmentsFile& file) {
   std::printf("%zu segments (%s)\n", file.segments.size(), file.method.c_str());
-  std::printf("%4s %9s %9s %8s %8s %6s  %-10s %s\n", "id", "start_fr", "end_fr", "start_s", "end_s", "conf",
-              "limb", "effort");
+  std::printf("%4s %9s %9s %8s %8s %6s %5s  %-10s %s\n", "id", "start_fr", "end_fr", "start_s", "end_s", "conf",
+              "type", "limb", "effort");
   for (const StoredSegment& s : file.segments) {
     std::string effort;
     if (s.segment.has_effort) {
@@ -30,8 +30,8 @@ void print_summary(const SegmentsFile& file) {
       }
       if (effort.empty()) effort = "neutral";
     }
-    std::printf("%4d %9d %9d %8.2f %8.2f %6.2f  %-10s %s\n", s.id, s.start_frame, s.end_frame, s.start_s,
-                s.end_s, s.segment.confidence, s.segment.limb.c_str(), effort.c_str());
+    std::printf("%4d %9d %9d %8.2f %8.2f %6.2f %5d  %-10s %s\n", s.id, s.start_frame, s.end_frame, s.start_s,
+                s.end_s, s.segment.confidence, s.segment.type, s.segment.limb.c_str(), effort.c_str());
   }
 }
 

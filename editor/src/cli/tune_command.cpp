@@ -140,8 +140,8 @@ int run_tune(int argc, char** argv) {
                 f.method.c_str(), sources.size(), source_names.c_str(), options.tolerance_s, r.start_score, r.score,
                 r.evaluations);
   }
-  auto listed = [](const std::vector<std::string>& names, const std::string& name) {
-    return std::find(names.begin(), names.end(), name) != names.end();
+  auto listed = [](const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
   };
   for (const ParamSpec& p : method->params()) {
     const char* note = listed(options.fixed, p.name)                  ? "  (fixed)"

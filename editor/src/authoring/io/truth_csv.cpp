@@ -48,6 +48,7 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 struct Columns {
   int start_frame = -1, end_frame = -1, start_s = -1, end_s = -1;
   int label = -1, annotator = -1, arm = -1;
+  int end_window_lo = -1, end_window_hi = -1;
 
   bool frames() const { return start_frame >= 0 && end_frame >= 0; }
   // Highest column index a row must have.
@@ -69,7 +70,9 @@ Columns parse_header(std::string_view line, const std::string& path, std::int64_
                          {"end_s", &Columns::end_s},
                          {"label", &Columns::label},
                          {"annotator", &Columns::annotator},
-                         {"arm", &Columns::arm}};
+                         {"arm", &Columns::arm},
+                         {"end_window_lo", &Columns::end_window_lo},
+                         {"end_window_hi", &Columns::end_window_hi}};
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const std::string name = lower(fields[i]);
     for (const Named& k : known) {
@@ -231,6 +234,20 @@ std::vector<TruthSpan> parse_truth_csv(std::string_view text, const std::string&
     span.label = field_or_empty(fields, columns.label);
     span.annotator = field_or_empty(fields, columns.annotator);
     span.arm = field_or_empty(fields, columns.arm);
+    // The annotator's window around the end (native frames, 1-based in the file), when given.
+    if (columns.end_window_lo >= 0 && columns.end_window_hi >= 0 &&
+        static_cast<std::size_t>(std::max(columns.end_window_lo, columns.end_window_hi)) < fields.size()) {
+      const long long lo = parse_frame(fields[static_cast<std::size_t>(columns.end_window_lo)], "end_window_lo", path,
+                                       line_number);
+      const long long hi = parse_frame(fields[static_cast<std::size_t>(columns.end_window_hi)], "end_window_hi", path,
+                                       line_number);
+      if (hi < lo) {
+        throw InputError::at_line(path, line_number,
+                                  "end_window_hi " + std::to_string(hi) + " is before end_window_lo " + std::to_string(lo));
+      }
+      span.end_window_lo = static_cast<int>(lo - 1);
+      span.end_window_hi = static_cast<int>(hi - 1);
+    }
     spans.push_back(std::move(span));
   }
   if (!have_header) {

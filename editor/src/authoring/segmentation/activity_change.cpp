@@ -78,6 +78,37 @@ PoseDescriptors pose_descriptors(const BodyTracks& tracks) {
   return d;
 }
 
+PoseDescriptors activity_descriptors(const PoseDescriptors& descriptors, int window_frames) {
+  const int n = descriptors.frames(), dim = descriptors.dimension;
+  PoseDescriptors out;
+  out.dimension = 2 * dim;
+  out.values.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(out.dimension), 0.f);
+  if (n == 0) return out;
+  // Prefix sums of values and squares (double: a long take's sums lose nothing).
+  std::vector<double> sum(static_cast<std::size_t>((n + 1) * dim), 0.0), square(sum.size(), 0.0);
+  for (int f = 0; f < n; ++f) {
+    for (int k = 0; k < dim; ++k) {
+      const double v = descriptors.values[static_cast<std::size_t>(f * dim + k)];
+      sum[static_cast<std::size_t>((f + 1) * dim + k)] = sum[static_cast<std::size_t>(f * dim + k)] + v;
+      square[static_cast<std::size_t>((f + 1) * dim + k)] = square[static_cast<std::size_t>(f * dim + k)] + v * v;
+    }
+  }
+  const int half = std::max(0, window_frames / 2);
+  for (int f = 0; f < n; ++f) {
+    const int a = std::max(0, f - half), b = std::min(n - 1, f + half);
+    const double count = b - a + 1;
+    float* o = &out.values[static_cast<std::size_t>(f * out.dimension)];
+    for (int k = 0; k < dim; ++k) {
+      const double s = sum[static_cast<std::size_t>((b + 1) * dim + k)] - sum[static_cast<std::size_t>(a * dim + k)];
+      const double q = square[static_cast<std::size_t>((b + 1) * dim + k)] - square[static_cast<std::size_t>(a * dim + k)];
+      const double mean = s / count;
+      o[k] = static_cast<float>(mean);
+      o[dim + k] = static_cast<float>(std::sqrt(std::max(0.0, q / count - mean * mean)));
+    }
+  }
+  return out;
+}
+
 std::vector<double> activity_novelty(const PoseDescriptors& descriptors, int half_width_frames) {
   const int n = descriptors.frames();
   const int h = half_width_frames;

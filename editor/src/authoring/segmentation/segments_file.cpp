@@ -71,6 +71,10 @@ std::string segments_to_json(const SegmentsFile& file) {
     js["end_s"] = s.end_s;
     js["confidence"] = s.segment.confidence;
     js["limb"] = s.segment.limb;
+    if (s.segment.type >= 0) {
+      js["type"] = s.segment.type;
+      js["type_similarity"] = s.segment.type_similarity;
+    }
     if (s.segment.has_effort) {
       for (int f = 0; f < kEffortFactorCount; ++f) {
         const EffortFactor factor = static_cast<EffortFactor>(f);
@@ -148,6 +152,13 @@ SegmentsFile read_segments_file(const std::string& path) {
     s.end_s = field<double>(path, js, "end_s", where);
     s.segment.confidence = field<double>(path, js, "confidence", where);
     s.segment.limb = field<std::string>(path, js, "limb", where);
+    if (js.contains("type")) {  // optional: motion types (motion_types.h)
+      s.segment.type = field<int>(path, js, "type", where);
+      s.segment.type_similarity = field<double>(path, js, "type_similarity", where);
+      if (s.segment.type < 0 || !(s.segment.type_similarity >= 0.0 && s.segment.type_similarity <= 1.0)) {
+        throw InputError::in_file(path, where + ": type must be >= 0 and type_similarity in [0, 1]");
+      }
+    }
     s.segment.start_frame30 = static_cast<int>(std::lround(s.start_s * file.classifier_fps));
     s.segment.end_frame30 = static_cast<int>(std::lround(s.end_s * file.classifier_fps));
     if (js.contains("effort")) {

@@ -5,6 +5,7 @@
 #include "labanseg/authoring/io/truth_csv.h"
 #include "labanseg/authoring/segmentation/limb_signals.h"
 #include "labanseg/authoring/segmentation/lma_segmenter.h"
+#include "labanseg/authoring/segmentation/motion_types.h"
 #include "labanseg/authoring/segmentation/segmentation_picture.h"
 #include "labanseg/authoring/segmentation/track_gaps.h"
 
@@ -48,6 +49,7 @@ TakeSegmentation segment_take(const TakeSegmentationRequest& request) {
   if (dropped > 0) {
     result.warnings.push_back(std::to_string(dropped) + " segment(s) with frames inside a long gap dropped");
   }
+  assign_motion_types(result.tracks, result.segments);
   result.file = make_segments_file(request.take_path, result.tracks, request.method, request.params, result.segments);
   return result;
 }

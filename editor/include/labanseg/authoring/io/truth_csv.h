@@ -2,8 +2,9 @@
 //
 // File format (DESIGN.md, "Interfaces that must stay stable"): a CSV whose header names
 // either `start_frame,end_frame` (native frames, 1-based, inclusive) or `start_s,end_s`
-// (seconds from the take's first frame), plus optional `label`, `annotator` and `arm`
-// columns, in any order. Other columns are ignored, names are matched case-insensitively,
+// (seconds from the take's first frame), plus optional `label`, `annotator`, `arm` and
+// `end_window_lo,end_window_hi` (native frames: the annotator's window for the end) columns, in
+// any order. Other columns are ignored, names are matched case-insensitively,
 // blank lines are skipped, CRLF is accepted. Fields are split on every comma: quoted fields
 // are not supported, so a label must not contain a comma.
 #pragma once
@@ -24,6 +25,10 @@ struct TruthSpan {
   // Which limb performs the motion: "left", "right", "both" (arms), "left_leg", "right_leg";
   // empty when the file has no arm column.
   std::string arm;
+  // The annotator's window for the end (end_window_lo/end_window_hi columns: earliest and latest
+  // frame the boundary may lie at), native frames, 0-based; -1 when the file gives none.
+  int end_window_lo = -1;
+  int end_window_hi = -1;
 };
 
 // Parses truth CSV text. `path` names the source in errors; `native_fps` (> 0) converts

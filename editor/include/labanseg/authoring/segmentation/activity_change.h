@@ -25,6 +25,12 @@ struct PoseDescriptors {
 constexpr double kDescriptorVelocityS = 0.3;  // s: weight of velocity against position
 PoseDescriptors pose_descriptors(const BodyTracks& tracks);
 
+// What the body repeats around each frame: the mean and the standard deviation of every
+// descriptor dimension over the `window_frames` frames centred on it (clipped at the take's
+// ends), so that a repeated oscillation (jumping jacks, waving) reads as one steady activity
+// rather than as poses that alternate. Dimension twice the input's.
+PoseDescriptors activity_descriptors(const PoseDescriptors& descriptors, int window_frames);
+
 // Novelty per 30 Hz frame, in [0, 1] of the kernel's largest possible response (0 at the take's
 // first and last `half_width_frames`). The kernel is a Gaussian-tapered checkerboard of
 // half-width `half_width_frames` (frames before against frames after); similarity is

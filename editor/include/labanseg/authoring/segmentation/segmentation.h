@@ -23,6 +23,10 @@ struct Segment {
   bool has_effort = false;
   // Effort outputs: factor-major (Space, Time, Weight, Flow) x (indulging, neutral, condensing).
   std::array<float, 12> effort{};
+  // Motion type (motion_types.h): segments of one type are instances of one motion (eight
+  // kicks); -1 = not grouped. The Effort of each instance stays its own.
+  int type = -1;
+  double type_similarity = 0.0;  // in [0, 1]: how close the segment lies to its type's centre
 };
 
 // A candidate segment a method considered, with the score it gave it (the pair-AUC

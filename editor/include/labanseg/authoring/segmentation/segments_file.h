@@ -1,12 +1,13 @@
 // The segments JSON file (DESIGN.md "Interfaces that must stay stable"): the take, its native
 // rate, the method and its parameters, and per segment its start/end in native frames
 // (1-based, inclusive, like the ground-truth CSV) and in seconds, confidence, limb, and the
-// 12 Effort outputs with the winning element per factor.
+// 12 Effort outputs with the winning element per factor; "type" and "type_similarity" when the
+// segments are grouped into motion types (motion_types.h).
 //
 //   {"format": "labanseg-segments", "version": 1, "take": "...", "native_fps": 120.0,
 //    "native_frames": 4579, "classifier_fps": 30.0, "method": "lma", "parameters": {...},
 //    "segments": [{"id": 1, "start_frame": 13, "end_frame": 240, "start_s": 0.1, "end_s": 1.99,
-//                  "confidence": 0.8, "limb": "right_arm",
+//                  "confidence": 0.8, "limb": "right_arm", "type": 0, "type_similarity": 0.9,
 //                  "effort": {"space": [0.1, 0.2, 0.7], "time": [...], ...},
 //                  "elements": {"space": "Direct", ...}}]}
 #pragma once

@@ -29,7 +29,7 @@ struct TakeSegmentation {
   Take take;
   BodyTracks tracks;
   std::vector<CandidateSpan> gap_frames;  // long gaps as 30 Hz spans: no segment touches one
-  std::vector<Segment> segments;          // 30 Hz
+  std::vector<Segment> segments;          // 30 Hz, grouped into motion types (motion_types.h)
   SegmentsFile file;                      // the segments in native frames, as written
   // One line each a user should see (a long gap, segments dropped in it), without the path.
   std::vector<std::string> warnings;
