@@ -54,3 +54,6 @@ if(TARGET labanseg_editor_panels)
 else()
   message(STATUS "labanseg editor panel: not built (the editor app's dependencies are missing)")
 endif()
+
+# Engine bindings built here (the other engines' files are in docs/engines/).
+add_subdirectory(bindings/unity)

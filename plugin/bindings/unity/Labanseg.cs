@@ -1,230 +1,282 @@
-// Labanseg.cs — Unity (C#) binding of liblabanseg's C ABI (plugin/include/labanseg/labanseg.h,
-// ABI 2) by P/Invoke. NOT BUILT OR RUN HERE (no Unity/Mono in this repository's CI): it is
-// written field for field against labanseg.h, whose struct sizes the plugin's own static_asserts
-// pin (labanseg_event 152 bytes, labanseg_segment 112, labanseg_stream_options 96). Check with
-// Marshal.SizeOf in the Editor once (LabansegNative.CheckLayout below does it).
-//
-// Install: put liblabanseg.so (Linux), labanseg.dll (Windows) or liblabanseg.dylib (macOS) under
-// Assets/Plugins/<platform>/, this file anywhere under Assets/, and the model (effort.lsm) under
-// Assets/StreamingAssets/. Usage (a MonoBehaviour per character):
+// Labanseg.cs — the Unity (C#) binding of liblabanseg: an Effort model, a skeleton and one
+// stream per character as IDisposable classes over LabansegNative.cs (the C ABI, labanseg.h).
+// Guide, install and cost: docs/engines/unity/README.md.
 //
 //   var model = LabansegModel.Load(Path.Combine(Application.streamingAssetsPath, "effort.lsm"));
-//   var skeleton = new LabansegSkeleton(boneNames, parents, 1f / Time.fixedDeltaTime);
+//   var skeleton = new LabansegSkeleton(boneNames, parents, 1.0 / Time.fixedDeltaTime);
 //   var stream = new LabansegStream(model, skeleton);
+//   var events = new SegmentEvent[16];                // reused: polling allocates nothing
 //   void FixedUpdate() {
 //     for (int j = 0; j < bones.Length; ++j) { var p = bones[j].position; xyz[3*j] = p.x; ... }
-//     stream.Push(xyz, Time.timeAsDouble);
-//     foreach (var e in stream.Poll())
-//       if (e.Stream == EventStream.Body && e.Kind == EventKind.Ended) OnMotion(e);  // final
+//     stream.Push(xyz, Time.fixedTimeAsDouble);
+//     int n;
+//     do {
+//       n = stream.Poll(events);
+//       for (int i = 0; i < n; ++i)
+//         if (events[i].Stream == EventStream.Body && events[i].Kind == EventKind.Ended)
+//           OnMotion(events[i]);                       // final span, Effort, Confidence
+//     } while (n == events.Length);
 //   }
+//   void OnDestroy() { stream.Dispose(); skeleton.Dispose(); model.Dispose(); }
 //
 // What game code sees: each motion (e.Motion) gets a Started (provisional: a cue at most), then
 // exactly one Ended (final span, Effort, Confidence; never revised) or Cancelled (retracts the
 // Started). Act on Ended events of the Body stream (no two overlap, as offline `labanseg
 // segment`), or of the Limb stream for per-limb reactions. An Ended comes about 0.33 s after the
-// motion ends at the defaults: 7 frames (30 Hz) of feature lag + CommitDelayFrames (3); a larger
-// CommitDelayFrames or EffortAfterFrames is closer to offline and later, RangesPerSecond spreads the
-// work over pushes (0 = all at once) without changing the events.
+// motion ends at the defaults (MinimumLatencyS gives the fixed part).
 //
 // Unity is left-handed, Y up; the method only needs Y up and consistent units (it normalises the
 // body scale and mirrors the left arm itself), so world positions can be passed as they are.
+//
+// Failures throw LabansegException with the library's message: a missing or corrupt model, a
+// skeleton without the roles the method needs, a wrong-sized push, an object used after Dispose
+// (its handle is kept, so the library says it was freed). Nothing here can make the library read
+// past a C# array: every array goes with its own length. Objects not disposed are freed by their
+// finalizer (labanseg calls are allowed from any thread); a stream keeps its model and skeleton
+// alive inside the library, so they may be disposed first.
 using System;
 using System.Collections.Generic;
 using System.Runtime.InteropServices;
 
 namespace Labanseg
 {
-    public enum Status : int
+    // A labanseg handle owned by a C# object: freed once, by Dispose or the finalizer.
+    public abstract class LabansegObject : IDisposable
     {
-        Ok = 0, InvalidArgument = 1, InvalidHandle = 2, MissingRole = 3, CorruptData = 4,
-        VersionMismatch = 5, BufferTooSmall = 6, Io = 7, OutOfMemory = 8, Internal = 9
-    }
+        internal Handle handle;  // kept after Dispose: the library then reports "freed" for it
+        bool released;
 
-    public enum Limb : int { RightArm = 0, LeftArm = 1, RightLeg = 2, LeftLeg = 3, Merged = 4 }
-    public enum EventKind : int { Started = 0, Ended = 1, Cancelled = 2 }  // labanseg_event_kind
-    public enum EventStream : int { Limb = 0, Body = 1 }                   // labanseg_event_stream
+        internal LabansegObject() { }  // the three kinds below only
 
-    [StructLayout(LayoutKind.Sequential)] public struct Handle { public ulong Id; }
+        // The library's handle, for LabansegNative calls the wrappers do not make.
+        public Handle NativeHandle { get { return handle; } }
 
-    [StructLayout(LayoutKind.Sequential)]
-    public struct SkeletonDesc
-    {
-        public uint StructSize;
-        public int JointCount;
-        public IntPtr JointNames;   // const char* const*  (UTF-8)
-        public IntPtr Parents;      // const int32_t* or IntPtr.Zero
-        public double NativeFps;
-        public IntPtr Roles;        // const labanseg_role_map* or IntPtr.Zero
-    }
+        // Frees this kind of handle (labanseg_*_free).
+        protected abstract Status Free(Handle freed);
 
-    [StructLayout(LayoutKind.Sequential)]
-    public struct StreamOptions
-    {
-        public uint StructSize;
-        public int Limbs;            // 0 arms and legs when the legs are mapped, else arms; 2; 4
-        public int LimbStreams, BodyStream;  // 1/0: per-limb decoders, the body decoder
-        public int CommitDelayFrames, EffortWindowFrames, EffortAfterFrames;  // 30 Hz frames
-        public int EventCapacity, ScaleFrames, ConfidenceWindow;
-        public double PrunedSpeedThreshold, SpeedSigmaS, SelectThreshold, MinPeakSpeed, LengthPriorS, MaxGapS;
-        public double RangesPerSecond;  // work budget, shifted ranges per second of input; 0 = none
-    }
-
-    [StructLayout(LayoutKind.Sequential)]
-    public struct SegmentEvent
-    {
-        public uint Id, Motion;      // Motion: a Started and its Ended/Cancelled share it
-        public EventKind Kind;
-        public EventStream Stream;
-        public Limb Limb;
-        public int Label;            // -1: no motion classifier
-        public double StartS, EndS, ConfirmedS, LatencyS;
-        public long StartFrame30, EndFrame30, StartNativeFrame, EndNativeFrame;
-        // Ended only (zeros otherwise):
-        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 12)] public float[] Effort;
-        public float Confidence, Score, Deviation;
-        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public sbyte[] ElementPerFactor;
-
-        // Winning element of a factor (0 Space, 1 Time, 2 Weight, 3 Flow): 0 indulging, 1 neutral,
-        // 2 condensing (e.g. Element(1) == 2 is Sudden).
-        public int Element(int factor) => ElementPerFactor[factor];
-    }
-
-    [StructLayout(LayoutKind.Sequential)]
-    public struct Segment
-    {
-        public Limb Limb;
-        public int HasEffort;
-        public long StartFrame30, EndFrame30, StartNativeFrame, EndNativeFrame;
-        public double StartS, EndS, Confidence;
-        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 12)] public float[] Effort;
-    }
-
-    [StructLayout(LayoutKind.Sequential)]
-    public struct OfflineOptions
-    {
-        public uint StructSize;
-        public int Threads;
-        [MarshalAs(UnmanagedType.LPUTF8Str)] public string Method;
-        [MarshalAs(UnmanagedType.LPUTF8Str)] public string Params;
-    }
-
-    public static class LabansegNative
-    {
-        const string Lib = "labanseg";  // liblabanseg.so / labanseg.dll / liblabanseg.dylib
-        public const uint AbiVersion = 2;
-
-        [DllImport(Lib)] public static extern uint labanseg_abi_version();
-        [DllImport(Lib)] public static extern IntPtr labanseg_last_error_message();
-        [DllImport(Lib)] public static extern Status labanseg_model_load_file(
-            [MarshalAs(UnmanagedType.LPUTF8Str)] string path, out Handle model);
-        [DllImport(Lib)] public static extern Status labanseg_model_load_memory(byte[] bytes, UIntPtr size, out Handle model);
-        [DllImport(Lib)] public static extern Status labanseg_model_free(Handle model);
-        [DllImport(Lib)] public static extern Status labanseg_skeleton_create(ref SkeletonDesc desc, out Handle skeleton);
-        [DllImport(Lib)] public static extern Status labanseg_skeleton_free(Handle skeleton);
-        [DllImport(Lib)] public static extern Status labanseg_stream_options_default(out StreamOptions options);
-        [DllImport(Lib)] public static extern Status labanseg_stream_create(Handle model, Handle skeleton,
-            ref StreamOptions options, out Handle stream);
-        [DllImport(Lib)] public static extern Status labanseg_stream_push(Handle stream, float[] xyz, UIntPtr count, double t);
-        [DllImport(Lib)] public static extern Status labanseg_stream_poll(Handle stream, [Out] SegmentEvent[] events,
-            UIntPtr capacity, UIntPtr eventSize, out UIntPtr count);
-        [DllImport(Lib)] public static extern Status labanseg_stream_finish(Handle stream);
-        [DllImport(Lib)] public static extern Status labanseg_stream_free(Handle stream);
-        [DllImport(Lib)] public static extern Status labanseg_segment_take(Handle model, Handle skeleton, float[] xyz,
-            UIntPtr floatCount, UIntPtr frameCount, ref OfflineOptions options, out Handle segmentation);
-        [DllImport(Lib)] public static extern Status labanseg_segmentation_count(Handle segmentation, out UIntPtr count);
-        [DllImport(Lib)] public static extern Status labanseg_segmentation_get(Handle segmentation, UIntPtr first,
-            UIntPtr count, [Out] Segment[] segments, UIntPtr segmentSize);
-        [DllImport(Lib)] public static extern Status labanseg_segmentation_free(Handle segmentation);
-
-        public static string LastError() => Marshal.PtrToStringUTF8(labanseg_last_error_message()) ?? "";
-
-        public static void Check(Status s)
+        public void Dispose()
         {
-            if (s != Status.Ok) throw new InvalidOperationException($"labanseg: {s}: {LastError()}");
+            Release();
+            GC.SuppressFinalize(this);
         }
 
-        // The layouts labanseg.h pins; call once (e.g. from an Editor test).
-        public static void CheckLayout()
+        ~LabansegObject() { Release(); }
+
+        void Release()
         {
-            if (labanseg_abi_version() != AbiVersion) throw new InvalidOperationException("labanseg ABI mismatch");
-            if (Marshal.SizeOf<SegmentEvent>() != 152 || Marshal.SizeOf<Segment>() != 112 ||
-                Marshal.SizeOf<StreamOptions>() != 96 || Marshal.SizeOf<SkeletonDesc>() != 40)
-                throw new InvalidOperationException("labanseg struct layout mismatch");
+            if (released || handle.Id == 0) return;  // Id 0: the constructor threw before creating it
+            released = true;
+            Free(handle);  // cannot fail: a handle this object created, freed once
         }
     }
 
-    public sealed class LabansegModel : IDisposable
+    // A trained Effort model (the LSEFFORT file `labanseg train` writes; assets/models/effort.lsm).
+    public sealed class LabansegModel : LabansegObject
     {
-        internal Handle H;
-        LabansegModel(Handle h) { H = h; }
+        LabansegModel() { }
+
+        // Checks the library (CheckLayout) and reads the model. Throws LabansegException: Io when
+        // the file cannot be read, CorruptData, VersionMismatch.
         public static LabansegModel Load(string path)
         {
-            LabansegNative.Check(LabansegNative.labanseg_model_load_file(path, out var h));
-            return new LabansegModel(h);
+            if (path == null) throw new ArgumentNullException("path");
+            LabansegNative.CheckLayout();
+            var model = new LabansegModel();
+            LabansegNative.Check(LabansegNative.labanseg_model_load_file(LabansegNative.Utf8Z(path), out model.handle));
+            return model;
         }
-        public void Dispose() { LabansegNative.labanseg_model_free(H); H = default; }
+
+        // The same from the file's bytes (e.g. a TextAsset's bytes); they are copied.
+        public static LabansegModel Load(byte[] bytes)
+        {
+            if (bytes == null) throw new ArgumentNullException("bytes");
+            LabansegNative.CheckLayout();
+            var model = new LabansegModel();
+            LabansegNative.Check(LabansegNative.labanseg_model_load_memory(bytes, (UIntPtr)bytes.Length, out model.handle));
+            return model;
+        }
+
+        protected override Status Free(Handle freed) { return LabansegNative.labanseg_model_free(freed); }
     }
 
-    public sealed class LabansegSkeleton : IDisposable
+    // A skeleton: joint names in the order positions are pushed, roles detected from the names
+    // (CMU, BVH/Mixamo `ns:` prefixes, Plug-in Gait markers; labanseg.h says which).
+    public sealed class LabansegSkeleton : LabansegObject
     {
-        internal Handle H;
         public readonly int JointCount;
+
+        // parents: jointNames.Length parent indices (-1 = root) or null; nativeFps: the input's
+        // nominal rate, Hz. Throws LabansegException (InvalidArgument) for a bad name or parent.
         public LabansegSkeleton(string[] jointNames, int[] parents, double nativeFps)
         {
+            if (jointNames == null) throw new ArgumentNullException("jointNames");
+            if (parents != null && parents.Length != jointNames.Length)  // the ABI cannot see it
+                throw new ArgumentException("parents holds " + parents.Length + " entries, jointNames " +
+                    jointNames.Length, "parents");
             JointCount = jointNames.Length;
-            var utf8 = new IntPtr[jointNames.Length];
-            var names = GCHandle.Alloc(utf8, GCHandleType.Pinned);
-            var par = parents != null ? GCHandle.Alloc(parents, GCHandleType.Pinned) : default;
+            int[] offsets;
+            byte[] text = JoinedUtf8(jointNames, out offsets);
+            using (var pinnedText = new Pinned(text))
+            {
+                var names = new IntPtr[jointNames.Length];
+                for (int j = 0; j < names.Length; ++j)  // a null name stays NULL: the library says so
+                    names[j] = offsets[j] < 0 ? IntPtr.Zero : pinnedText.Address + offsets[j];
+                using (var pinnedNames = new Pinned(names))
+                using (var pinnedParents = new Pinned(parents))
+                {
+                    var desc = new SkeletonDesc
+                    {
+                        StructSize = LabansegNative.SkeletonDescSize, JointCount = jointNames.Length,
+                        JointNames = pinnedNames.Address, Parents = pinnedParents.Address,
+                        NativeFps = nativeFps, Roles = IntPtr.Zero
+                    };
+                    LabansegNative.Check(LabansegNative.labanseg_skeleton_create(ref desc, out handle));
+                }
+            }
+        }
+
+        protected override Status Free(Handle freed) { return LabansegNative.labanseg_skeleton_free(freed); }
+
+        // The names as consecutive NUL-terminated UTF-8 strings; offsets[j] where name j starts
+        // (-1 for a null name).
+        static byte[] JoinedUtf8(string[] names, out int[] offsets)
+        {
+            var bytes = new List<byte>();
+            offsets = new int[names.Length];
+            for (int j = 0; j < names.Length; ++j)
+            {
+                offsets[j] = names[j] == null ? -1 : bytes.Count;
+                if (names[j] != null) bytes.AddRange(LabansegNative.Utf8Z(names[j]));
+            }
+            return bytes.ToArray();
+        }
+    }
+
+    // One character's live stream: Push every tick, Poll the decided events.
+    public sealed class LabansegStream : LabansegObject
+    {
+        public LabansegStream(LabansegModel model, LabansegSkeleton skeleton)
+            : this(model, skeleton, StreamOptions.Default()) { }
+
+        // options: start from StreamOptions.Default() (a StructSize other than its own is refused).
+        // Throws LabansegException: MissingRole naming the roles the skeleton lacks,
+        // InvalidArgument for options out of range.
+        public LabansegStream(LabansegModel model, LabansegSkeleton skeleton, StreamOptions options)
+        {
+            if (model == null) throw new ArgumentNullException("model");
+            if (skeleton == null) throw new ArgumentNullException("skeleton");
+            LabansegNative.Check(LabansegNative.labanseg_stream_create(model.NativeHandle, skeleton.NativeHandle, ref options,
+                out handle));
+        }
+
+        // xyz: JointCount x 3 world positions (x, y, z per joint, in the skeleton's order, Y up);
+        // timestampS: seconds, increasing. Odd frames (NaN joints, repeated times, gaps) are
+        // counted in Stats, not errors; a wrong-sized or null array is. No allocation.
+        public void Push(float[] xyz, double timestampS)
+        {
+            UIntPtr count = (UIntPtr)(xyz == null ? 0 : xyz.Length);
+            LabansegNative.Check(LabansegNative.labanseg_stream_push(NativeHandle, xyz, count, timestampS));
+        }
+
+        // Moves up to events.Length queued events, oldest first, into events[0, n) and returns n
+        // (0 when none); poll again while it returns events.Length. No allocation.
+        public int Poll(SegmentEvent[] events)
+        {
+            if (events == null) throw new ArgumentNullException("events");
+            UIntPtr count;
+            using (var pinned = new Pinned(events))
+                LabansegNative.Check(LabansegNative.labanseg_stream_poll(NativeHandle, pinned.Address,
+                    (UIntPtr)events.Length, (UIntPtr)LabansegNative.EventSize, out count));
+            return (int)count;
+        }
+
+        // The character left or the take ended: confirms what the end of the data allows (poll
+        // after). The next Push starts a new stream with the same body scale.
+        public void Finish() { LabansegNative.Check(LabansegNative.labanseg_stream_finish(NativeHandle)); }
+
+        // Forgets the data, body scale, queued events and stats.
+        public void Reset() { LabansegNative.Check(LabansegNative.labanseg_stream_reset(NativeHandle)); }
+
+        public StreamStats Stats
+        {
+            get
+            {
+                StreamStats stats;
+                LabansegNative.Check(LabansegNative.labanseg_stream_stats_get(NativeHandle, out stats,
+                    (UIntPtr)LabansegNative.StreamStatsSize));
+                return stats;
+            }
+        }
+
+        // The fixed part of an Ended event's latency after the motion's end, seconds.
+        public double MinimumLatencyS
+        {
+            get
+            {
+                double seconds;
+                LabansegNative.Check(LabansegNative.labanseg_stream_minimum_latency_s(NativeHandle, out seconds));
+                return seconds;
+            }
+        }
+
+        protected override Status Free(Handle freed) { return LabansegNative.labanseg_stream_free(freed); }
+    }
+
+    // Whole takes at once, for editor tools: the segments `labanseg segment` gives.
+    public static class LabansegOffline
+    {
+        // xyz: frameCount x JointCount x 3 world positions, frame-major, uniformly spaced at the
+        // skeleton's nativeFps. method: null for "lma" (needs the model; other methods accept
+        // null); parameters: null or "name=value,...". Segments ordered by start. Allocates;
+        // tens of milliseconds for a minute of motion.
+        public static Segment[] SegmentTake(LabansegModel model, LabansegSkeleton skeleton, float[] xyz,
+            int frameCount, string method = null, string parameters = null)
+        {
+            if (skeleton == null) throw new ArgumentNullException("skeleton");
+            Handle segmentation;
+            using (var pinnedMethod = new Pinned(LabansegNative.Utf8Z(method)))
+            using (var pinnedParams = new Pinned(LabansegNative.Utf8Z(parameters)))
+            {
+                var options = new OfflineOptions
+                {
+                    StructSize = LabansegNative.OfflineOptionsSize, Threads = 1,
+                    Method = pinnedMethod.Address, Params = pinnedParams.Address
+                };
+                UIntPtr floats = (UIntPtr)(xyz == null ? 0 : xyz.Length);
+                LabansegNative.Check(LabansegNative.labanseg_segment_take(model == null ? default(Handle) : model.NativeHandle,
+                    skeleton.NativeHandle, xyz, floats, (UIntPtr)frameCount, ref options, out segmentation));
+            }
             try
             {
-                for (int i = 0; i < jointNames.Length; ++i) utf8[i] = Marshal.StringToCoTaskMemUTF8(jointNames[i]);
-                var desc = new SkeletonDesc
-                {
-                    StructSize = (uint)Marshal.SizeOf<SkeletonDesc>(), JointCount = jointNames.Length,
-                    JointNames = names.AddrOfPinnedObject(),
-                    Parents = parents != null ? par.AddrOfPinnedObject() : IntPtr.Zero,
-                    NativeFps = nativeFps, Roles = IntPtr.Zero
-                };
-                LabansegNative.Check(LabansegNative.labanseg_skeleton_create(ref desc, out H));
+                UIntPtr count;
+                LabansegNative.Check(LabansegNative.labanseg_segmentation_count(segmentation, out count));
+                var segments = new Segment[(int)count];
+                LabansegNative.Check(LabansegNative.labanseg_segmentation_get(segmentation, UIntPtr.Zero, count,
+                    segments, (UIntPtr)LabansegNative.SegmentSize));
+                return segments;
             }
             finally
             {
-                foreach (var p in utf8) if (p != IntPtr.Zero) Marshal.FreeCoTaskMem(p);
-                names.Free();
-                if (parents != null) par.Free();
+                LabansegNative.labanseg_segmentation_free(segmentation);
             }
         }
-        public void Dispose() { LabansegNative.labanseg_skeleton_free(H); H = default; }
     }
 
-    public sealed class LabansegStream : IDisposable
+    // An array pinned for the length of a native call (null pins nothing: Address is IntPtr.Zero).
+    struct Pinned : IDisposable
     {
-        Handle h;
-        readonly SegmentEvent[] buffer = new SegmentEvent[16];
-        readonly int floats;
-        // limbStreams: false when only the body stream's events are wanted (less work).
-        public LabansegStream(LabansegModel model, LabansegSkeleton skeleton, bool limbStreams = true)
+        GCHandle handle;
+
+        public Pinned(Array array)
         {
-            LabansegNative.Check(LabansegNative.labanseg_stream_options_default(out var options));
-            options.LimbStreams = limbStreams ? 1 : 0;
-            LabansegNative.Check(LabansegNative.labanseg_stream_create(model.H, skeleton.H, ref options, out h));
-            floats = skeleton.JointCount * 3;
+            handle = array == null ? default(GCHandle) : GCHandle.Alloc(array, GCHandleType.Pinned);
         }
-        // xyz: joint_count x 3 world positions; t: seconds (increasing). Odd frames are counted,
-        // not errors; a wrong size is.
-        public void Push(float[] xyz, double t) =>
-            LabansegNative.Check(LabansegNative.labanseg_stream_push(h, xyz, (UIntPtr)floats, t));
-        public IEnumerable<SegmentEvent> Poll()
+
+        public IntPtr Address { get { return handle.IsAllocated ? handle.AddrOfPinnedObject() : IntPtr.Zero; } }
+
+        public void Dispose()
         {
-            for (;;)
-            {
-                LabansegNative.Check(LabansegNative.labanseg_stream_poll(h, buffer, (UIntPtr)buffer.Length,
-                    (UIntPtr)Marshal.SizeOf<SegmentEvent>(), out var n));
-                for (int i = 0; i < (int)n; ++i) yield return buffer[i];
-                if ((int)n < buffer.Length) yield break;
-            }
+            if (handle.IsAllocated) handle.Free();
         }
-        public void Finish() => LabansegNative.Check(LabansegNative.labanseg_stream_finish(h));
-        public void Dispose() { LabansegNative.labanseg_stream_free(h); h = default; }
     }
 }
