@@ -4,6 +4,8 @@
 #   plugin_c99_*            a C99 program (-std=c99 -pedantic -Werror) streams a whole take and
 #                           segments it offline; it must get the C++ library's events and segments
 #   plugin_ctypes_86_01     Python ctypes streams 86_01 and prints the events (same check)
+#   plugin_mono_86_01       the Unity binding (plugin/bindings/unity) under Mono streams 86_01 and
+#                           segments it offline (same checks), misuse from C#, its cost per push
 #   plugin_exports          liblabanseg exports the labanseg_* functions of labanseg.h and nothing else
 #   plugin_install_consumer cmake --install to a temporary prefix, then a project outside the tree
 #                           uses find_package(labanseg) for labanseg::runtime and labanseg::plugin
@@ -62,6 +64,39 @@ if(Python3_Interpreter_FOUND)
                        PASS_REGULAR_EXPRESSION "ctypes_stream: OK|SKIPPED" ENVIRONMENT "${ctypes_env}")
 else()
   message(STATUS "plugin ctypes test: no python3; not registered")
+endif()
+
+# The Unity binding run by Mono: cs_stream_test.exe (compiled by mcs against Labanseg.dll, only
+# the binding's public API) loads liblabanseg.so by its DllImport name "labanseg" from
+# LD_LIBRARY_PATH. Without mcs or mono: SKIPPED (exit 77) with a message, a failure under
+# LABANSEG_REQUIRE_DATA=1 (CI, where .ci/install-deps installs mono-mcs and mono-runtime).
+find_program(LABANSEG_MONO mono)
+if(TARGET labanseg_unity_binding AND LABANSEG_MONO)
+  get_target_property(binding_dll labanseg_unity_binding ASSEMBLY_FILE)
+  get_filename_component(binding_dir ${binding_dll} DIRECTORY)
+  set(cs_sources cs_stream_test.cs cs_reference_files.cs cs_push_cost.cs)
+  list(TRANSFORM cs_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  set(cs_exe ${CMAKE_CURRENT_BINARY_DIR}/cs_stream_test.exe)
+  add_custom_command(OUTPUT ${cs_exe}
+    COMMAND ${LABANSEG_MCS} ${LABANSEG_MCS_FLAGS} -reference:${binding_dll} -out:${cs_exe} ${cs_sources}
+    DEPENDS ${cs_sources} ${binding_dll} labanseg_unity_binding
+    COMMENT "mcs: cs_stream_test.exe"
+    VERBATIM)
+  add_custom_target(plugin_cs_stream_test ALL DEPENDS ${cs_exe})
+  set(mono_env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:labanseg_plugin>" "MONO_PATH=${binding_dir}")
+  if(LABANSEG_SANITIZE)
+    # As for ctypes: the ASan runtime first, no leak check of the host process; Mono turns its
+    # own SIGSEGVs into NullReferenceExceptions, so ASan leaves that signal to it.
+    list(APPEND mono_env "LD_PRELOAD=${LABANSEG_ASAN_RUNTIME}"
+         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:handle_segv=0:allow_user_segv_handler=1")
+  endif()
+  add_test(NAME plugin_mono_86_01 COMMAND ${LABANSEG_MONO} ${cs_exe} ${model} ${ref_dir}/86_01)
+  set_tests_properties(plugin_mono_86_01 PROPERTIES FIXTURES_REQUIRED plugin_ref_86_01
+                       PASS_REGULAR_EXPRESSION "cs_stream_test: OK|SKIPPED" ENVIRONMENT "${mono_env}")
+else()
+  add_test(NAME plugin_mono_86_01
+           COMMAND sh -c "if [ \"$LABANSEG_REQUIRE_DATA\" = 1 ]; then echo 'plugin_mono_86_01: mcs or mono was not found when cmake ran (LABANSEG_REQUIRE_DATA=1: required)' >&2; exit 1; fi; echo 'SKIPPED plugin_mono_86_01: mcs or mono was not found when cmake ran (Debian: mono-mcs mono-runtime); the Unity binding is not checked'; exit 77")
+  set_tests_properties(plugin_mono_86_01 PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 add_test(NAME plugin_exports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exports_check.sh
