@@ -10,8 +10,11 @@
  * offline (labanseg_segment_take, method lma) and must give the segments of
  * make_method("lma") on the loaded take: the same bounds and limbs, Effort and confidence within
  * 1e-4 (the plugin gets float positions, the reference double forward kinematics).
+ * It prints what push + poll cost per frame, wall time over the frames after a 1 s warm-up, as
+ * cs_push_cost.cs does from C# (plugin_mono_86_01): run both to see the binding's share.
  * A missing PREFIX.positions (no shared data) prints SKIPPED and exits 0, or 1 under
  * LABANSEG_REQUIRE_DATA=1. Exit code 0 when everything matches. */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -22,6 +25,36 @@
 #include "labanseg/labanseg.h"
 
 static int failures = 0;
+
+#define WARM_UP_FRAMES 120 /* 1 s at 120 Hz, left out of the cost figures (as cs_push_cost.cs) */
+
+/* Monotonic wall time, microseconds. */
+static double now_us(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return 1e6 * (double)t.tv_sec + 1e-3 * (double)t.tv_nsec;
+}
+
+static int compare_doubles(const void* a, const void* b) {
+  const double x = *(const double*)a, y = *(const double*)b;
+  return x < y ? -1 : x > y;
+}
+
+/* Median, p99, max and mean of frame_us[WARM_UP_FRAMES, frames) (sorts that part). */
+static void print_frame_cost(double* frame_us, size_t frames) {
+  double* us = frame_us + WARM_UP_FRAMES;
+  double sum = 0.0;
+  size_t n, i;
+  if (frames <= WARM_UP_FRAMES) return;
+  n = frames - WARM_UP_FRAMES;
+  for (i = 0; i < n; ++i) sum += us[i];
+  qsort(us, n, sizeof *us, compare_doubles);
+  printf(
+      "push+poll from C, one character, %lu frames after the warm-up: median %.1f us, p99 %.1f "
+      "us, max %.1f us, mean %.1f us per frame (wall time)\n",
+      (unsigned long)n, us[n / 2], us[(size_t)(0.99 * (double)(n - 1))], us[n - 1],
+      sum / (double)n);
+}
 
 #define EXPECT(cond, ...)           \
   do {                              \
@@ -252,7 +285,7 @@ int main(int argc, char** argv) {
   uint32_t frame;
   int r, mismatch_reported = 0;
   double max_effort_diff = 0.0, max_confidence_diff = 0.0;
-  clock_t stream_clock = 0, t0;
+  double *frame_us, frame_time, t0;
 
   if (argc != 3) {
     fprintf(stderr, "usage: c_stream_test MODEL PREFIX\n");
@@ -297,8 +330,10 @@ int main(int argc, char** argv) {
     fprintf(stderr, "FAIL: cannot read %s\n", events_path);
     return 1;
   }
+  frame_us = (double*)calloc(take.frames + 1u, sizeof *frame_us);
   for (frame = 0; frame <= take.frames; ++frame) {
-    t0 = clock();
+    frame_time = 0.0;
+    t0 = now_us();
     if (frame < take.frames) {
       check(labanseg_stream_push(stream, take.xyz + (size_t)frame * take.joints * 3,
                                  (size_t)take.joints * 3, (double)frame / take.fps),
@@ -309,8 +344,7 @@ int main(int argc, char** argv) {
     do {
       check(labanseg_stream_poll(stream, events, 16, sizeof(labanseg_event), &n),
             "labanseg_stream_poll");
-      stream_clock += clock() - t0;
-      t0 = clock();
+      frame_time += now_us() - t0;
       for (k = 0; k < n; ++k) {
         const labanseg_event* e = &events[k];
         ++got;
@@ -326,7 +360,9 @@ int main(int argc, char** argv) {
                   e->end_s);
         }
       }
+      t0 = now_us(); /* the next poll's time, without the checks above */
     } while (frame == take.frames && n > 0);
+    frame_us[frame] = frame_time;
   }
   EXPECT(!read_event(f, &expected), "the C++ runtime has more events than the plugin's %lu",
          (unsigned long)got);
@@ -351,12 +387,13 @@ int main(int argc, char** argv) {
   printf(
       "stream: %lu events, %lu equal to the C++ runtime's; %lu motions (%lu ended, %lu of them "
       "body, %lu cancelled), each started once then ended or cancelled once; %llu frames at "
-      "30 Hz, %llu candidates; push+poll %.1f us CPU per frame (mean)\n",
+      "30 Hz, %llu candidates\n",
       (unsigned long)got, (unsigned long)matched, (unsigned long)motions.count,
       (unsigned long)by_kind[LABANSEG_EVENT_ENDED], (unsigned long)body_ended,
       (unsigned long)by_kind[LABANSEG_EVENT_CANCELLED], (unsigned long long)stats.frames30,
-      (unsigned long long)stats.candidates_evaluated,
-      1e6 * (double)stream_clock / CLOCKS_PER_SEC / (double)take.frames);
+      (unsigned long long)stats.candidates_evaluated);
+  print_frame_cost(frame_us, take.frames); /* frame_us[take.frames] is finish(): left out */
+  free(frame_us);
   free(motions.seen);
 
   /* The whole take offline. */

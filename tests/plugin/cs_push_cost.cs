@@ -17,6 +17,7 @@ sealed class StreamRun
     // The distribution over the frames after the warm-up.
     public void Print()
     {
+        if (FrameTicks.Length <= PushCost.WarmUpFrames) return;
         var us = new double[FrameTicks.Length - PushCost.WarmUpFrames];
         double sum = 0;
         for (int i = 0; i < us.Length; ++i)
