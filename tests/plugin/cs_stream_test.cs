@@ -11,7 +11,8 @@
 // no managed memory after warm-up, that LabansegOffline gives the reference's offline segments,
 // and that misuse (a missing or corrupt model, a wrong struct size, a wrong-sized push, a
 // skeleton without roles, a disposed object) throws LabansegException with the library's
-// message. It prints the per-frame cost of push + poll measured from C# (cs_push_cost.cs).
+// message. It streams the take a second time with joint names nothing detects and the role map
+// read back from the first skeleton passed explicitly, and requires the same events. It prints the per-frame cost of push + poll measured from C# (cs_push_cost.cs).
 // A missing PREFIX.positions (no shared data) prints SKIPPED and exits 0, or 1 under
 // LABANSEG_REQUIRE_DATA=1. Exit code 0 when everything holds.
 using System;
@@ -57,10 +58,12 @@ static class CsStreamTest
 
         var take = ReferenceTake.Read(prefix + ".positions");
         Console.WriteLine(take.Names.Length + " joints, " + take.Frames + " frames at " + take.Fps + " Hz");
+        var expected = ReferenceFiles.ReadEvents(prefix + ".events");
         using (var model = LabansegModel.Load(modelPath))
         using (var skeleton = new LabansegSkeleton(take.Names, take.Parents, take.Fps))
         {
-            StreamAndCompare(model, skeleton, take, ReferenceFiles.ReadEvents(prefix + ".events"));
+            StreamAndCompare(model, skeleton, take, expected);
+            ExplicitRolesAndCompare(model, skeleton.Roles, take, expected);
             OfflineAndCompare(model, skeleton, take, ReferenceFiles.ReadSegments(prefix + ".segments"));
             Misuse(model, skeleton, take, modelPath);
         }
@@ -73,19 +76,46 @@ static class CsStreamTest
     static void StreamAndCompare(LabansegModel model, LabansegSkeleton skeleton, ReferenceTake take,
         List<SegmentEvent> expected)
     {
-        List<SegmentEvent> got;
-        StreamStats stats;
         using (var stream = new LabansegStream(model, skeleton))
         {
             var run = PushCost.StreamTake(stream, take);
-            got = run.Events;
-            stats = stream.Stats;
             run.Print();
             Expect(run.AllocatedBytes == 0, "push + poll allocated " + run.AllocatedBytes +
                 " bytes of managed memory after warm-up (expected none)");
             PushCost.PrintRoundTrip(stream);
+            CompareEvents("detected roles", run.Events, expected);
+            StreamStats stats = stream.Stats;
+            Expect(stats.FramesPushed == (ulong)take.Frames, "stats: " + stats.FramesPushed + " frames pushed");
+            Expect(stats.EventsConfirmed == (ulong)run.Events.Count, "stats: " + stats.EventsConfirmed +
+                " events confirmed");
         }
+    }
 
+    // Joint names nothing detects ("joint0", ...) with the role map read back from the named
+    // skeleton passed explicitly: MissingRole without the map, the same events with it.
+    static void ExplicitRolesAndCompare(LabansegModel model, RoleMap detected, ReferenceTake take,
+        List<SegmentEvent> expected)
+    {
+        string mapped = "";
+        for (Role r = Role.Sternum; r <= Role.RightAnkle; ++r)
+        {
+            if (detected.IsMapped(r)) mapped += " " + RoleMap.Name(r) + "=" + take.Names[detected.Joints(r)[0]];
+            Expect(r >= (Role)LabansegNative.RequiredRoleCount || detected.IsMapped(r), "role " + r + " unmapped");
+        }
+        Console.WriteLine("roles read back:" + mapped);
+        var anonymous = new string[take.Names.Length];
+        for (int j = 0; j < anonymous.Length; ++j) anonymous[j] = "joint" + j;
+        using (var unnamed = new LabansegSkeleton(anonymous, take.Parents, take.Fps))
+            ExpectThrows("joints named joint0.. without a role map", Status.MissingRole, "sternum",
+                () => new LabansegStream(model, unnamed).Dispose());
+        using (var skeleton = new LabansegSkeleton(anonymous, take.Parents, take.Fps, detected))
+        using (var stream = new LabansegStream(model, skeleton))
+            CompareEvents("explicit role map", PushCost.StreamTake(stream, take).Events, expected);
+    }
+
+    // The same count, and event by event the same fields, bit for bit.
+    static void CompareEvents(string run, List<SegmentEvent> got, List<SegmentEvent> expected)
+    {
         int spans = 0, kinds = 0, efforts = 0, equal = 0, bodyEnded = 0;
         for (int i = 0; i < Math.Min(got.Count, expected.Count); ++i)
         {
@@ -104,14 +134,15 @@ static class CsStreamTest
                 " | reference " + Describe(b));
             if (a.Stream == EventStream.Body && a.Kind == EventKind.Ended) ++bodyEnded;
         }
-        Console.WriteLine("events: " + got.Count + " from C#, " + expected.Count + " from the C++ runtime; equal: " +
+        Console.WriteLine("events (" + run + "): " + got.Count + " from C#, " + expected.Count +
+            " from the C++ runtime; equal: " +
             spans + " spans, " + kinds + " kinds/motion ids/streams/limbs, " + efforts + " Effort (elements, outputs, " +
             "confidence), " + equal + " whole events; " + bodyEnded + " body motions ended");
-        Expect(got.Count == expected.Count, "event count " + got.Count + ", the C++ runtime's " + expected.Count);
-        Expect(got.Count > 0 && equal == got.Count, equal + " of " + got.Count + " events equal the C++ runtime's");
-        Expect(bodyEnded > 0, "no ended event of the body stream");
-        Expect(stats.FramesPushed == (ulong)take.Frames, "stats: " + stats.FramesPushed + " frames pushed");
-        Expect(stats.EventsConfirmed == (ulong)got.Count, "stats: " + stats.EventsConfirmed + " events confirmed");
+        Expect(got.Count == expected.Count, run + ": event count " + got.Count + ", the C++ runtime's " +
+            expected.Count);
+        Expect(got.Count > 0 && equal == got.Count, run + ": " + equal + " of " + got.Count +
+            " events equal the C++ runtime's");
+        Expect(bodyEnded > 0, run + ": no ended event of the body stream");
     }
 
     static bool SameEffort(SegmentEvent a, SegmentEvent b)
@@ -177,9 +208,10 @@ static class CsStreamTest
             () => LabansegModel.Load(new byte[64]).Dispose());
         ExpectThrows("options without StructSize", Status.InvalidArgument, "struct_size",
             () => new LabansegStream(model, skeleton, new StreamOptions()).Dispose());
-        using (var noRoles = new LabansegSkeleton(new[] { "root", "tip" }, new[] { -1, 0 }, 30))
-            ExpectThrows("skeleton without roles", Status.MissingRole, "sternum",
-                () => new LabansegStream(model, noRoles).Dispose());
+        var outOfRange = new RoleMap();
+        outOfRange.Set(Role.Head, take.Names.Length);
+        ExpectThrows("role map naming a joint out of range", Status.InvalidArgument, "head",
+            () => new LabansegSkeleton(take.Names, take.Parents, take.Fps, outOfRange).Dispose());
         ExpectThrows("parents of another length", null, "parents",
             () => new LabansegSkeleton(new[] { "a", "b" }, new[] { -1 }, 30).Dispose());
 

@@ -108,6 +108,11 @@ namespace Labanseg
         // parents: jointNames.Length parent indices (-1 = root) or null; nativeFps: the input's
         // nominal rate, Hz. Throws LabansegException (InvalidArgument) for a bad name or parent.
         public LabansegSkeleton(string[] jointNames, int[] parents, double nativeFps)
+            : this(jointNames, parents, nativeFps, null) { }
+
+        // roles: what it maps wins over detection (e.g. from Animator.GetBoneTransform); null =
+        // detect every role from the names. InvalidArgument for a role naming a joint out of range.
+        public LabansegSkeleton(string[] jointNames, int[] parents, double nativeFps, RoleMap roles)
         {
             if (jointNames == null) throw new ArgumentNullException("jointNames");
             if (parents != null && parents.Length != jointNames.Length)  // the ABI cannot see it
@@ -123,15 +128,29 @@ namespace Labanseg
                     names[j] = offsets[j] < 0 ? IntPtr.Zero : pinnedText.Address + offsets[j];
                 using (var pinnedNames = new Pinned(names))
                 using (var pinnedParents = new Pinned(parents))
+                using (var pinnedRoles = new Pinned(roles == null ? null : roles.values))
                 {
                     var desc = new SkeletonDesc
                     {
                         StructSize = LabansegNative.SkeletonDescSize, JointCount = jointNames.Length,
                         JointNames = pinnedNames.Address, Parents = pinnedParents.Address,
-                        NativeFps = nativeFps, Roles = IntPtr.Zero
+                        NativeFps = nativeFps, Roles = pinnedRoles.Address
                     };
                     LabansegNative.Check(LabansegNative.labanseg_skeleton_create(ref desc, out handle));
                 }
+            }
+        }
+
+        // The role map in use (explicit and detected): read it back to see what a MissingRole
+        // error will name before creating a stream.
+        public RoleMap Roles
+        {
+            get
+            {
+                var roles = new RoleMap();
+                using (var pinned = new Pinned(roles.values))
+                    LabansegNative.Check(LabansegNative.labanseg_skeleton_roles(NativeHandle, pinned.Address));
+                return roles;
             }
         }
 
@@ -149,6 +168,54 @@ namespace Labanseg
                 if (names[j] != null) bytes.AddRange(LabansegNative.Utf8Z(names[j]));
             }
             return bytes.ToArray();
+        }
+    }
+
+    // Which joints feed each role (labanseg_role_map): up to MaxJointsPerRole joint indices per
+    // role, averaged (markers around a joint); a role with none is unmapped.
+    public sealed class RoleMap
+    {
+        const int Slots = LabansegNative.MaxJointsPerRole;
+        const int CountsAt = LabansegNative.RoleCount * Slots;
+
+        // labanseg_role_map as its int32s: joint[RoleCount][Slots] (unused = -1), then count[RoleCount].
+        internal readonly int[] values = new int[CountsAt + LabansegNative.RoleCount];
+
+        public RoleMap()
+        {
+            for (int i = 0; i < CountsAt; ++i) values[i] = -1;
+        }
+
+        // Maps `role` to `joints` (indices in the skeleton's order; none = unmapped).
+        public void Set(Role role, params int[] joints)
+        {
+            int r = RoleIndex(role);
+            if (joints == null) joints = new int[0];
+            if (joints.Length > Slots)
+                throw new ArgumentException(role + ": " + joints.Length + " joints, at most " + Slots, "joints");
+            for (int k = 0; k < Slots; ++k) values[r * Slots + k] = k < joints.Length ? joints[k] : -1;
+            values[CountsAt + r] = joints.Length;
+        }
+
+        // The joints mapped to `role` (empty when unmapped).
+        public int[] Joints(Role role)
+        {
+            int r = RoleIndex(role);
+            var joints = new int[Math.Max(0, Math.Min(Slots, values[CountsAt + r]))];
+            Array.Copy(values, r * Slots, joints, 0, joints.Length);
+            return joints;
+        }
+
+        public bool IsMapped(Role role) { return values[CountsAt + RoleIndex(role)] > 0; }
+
+        // "sternum", "left_wrist", ... (the library's names, as role-map files use them).
+        public static string Name(Role role) { return LabansegNative.FromUtf8(LabansegNative.labanseg_role_name((int)role)); }
+
+        static int RoleIndex(Role role)
+        {
+            if ((int)role < 0 || (int)role >= LabansegNative.RoleCount)
+                throw LabansegNative.OutOfRange("role", (int)role, LabansegNative.RoleCount);
+            return (int)role;
         }
     }
 

@@ -25,6 +25,14 @@ namespace Labanseg
         VersionMismatch = 5, BufferTooSmall = 6, Io = 7, OutOfMemory = 8, Internal = 9
     }
 
+    // labanseg_role: the joints the method reads. Sternum .. RightWrist are required; the legs feed
+    // whole-body limbs (StreamOptions.Limbs 0 or 4).
+    public enum Role : int
+    {
+        Sternum = 0, Head, Pelvis, LeftShoulder, LeftElbow, LeftWrist, RightShoulder, RightElbow, RightWrist,
+        LeftHip, LeftKnee, LeftAnkle, RightHip, RightKnee, RightAnkle
+    }
+
     public enum Limb : int { RightArm = 0, LeftArm = 1, RightLeg = 2, LeftLeg = 3, Merged = 4 }
     public enum EventKind : int { Started = 0, Ended = 1, Cancelled = 2 }  // labanseg_event_kind
     public enum EventStream : int { Limb = 0, Body = 1 }                   // labanseg_event_stream
@@ -211,11 +219,13 @@ namespace Labanseg
         // Byte sizes labanseg.h pins (its static_asserts), on 64-bit platforms.
         public const int EventSize = 152, SegmentSize = 112, StreamOptionsSize = 96,
             StreamStatsSize = 176, SkeletonDescSize = 40, OfflineOptionsSize = 24;
+        public const int RoleCount = 15, RequiredRoleCount = 9, MaxJointsPerRole = 4;
 
         [DllImport(Lib)] public static extern uint labanseg_abi_version();
         [DllImport(Lib)] public static extern IntPtr labanseg_version_string();
         [DllImport(Lib)] public static extern Status labanseg_last_error();
         [DllImport(Lib)] public static extern IntPtr labanseg_last_error_message();
+        [DllImport(Lib)] public static extern IntPtr labanseg_role_name(int role);
         [DllImport(Lib)] public static extern IntPtr labanseg_limb_name(int limb);
         [DllImport(Lib)] public static extern IntPtr labanseg_event_kind_name(int kind);
         [DllImport(Lib)] public static extern IntPtr labanseg_effort_element_name(int factor, int element);
@@ -226,6 +236,8 @@ namespace Labanseg
         [DllImport(Lib)] public static extern Status labanseg_model_free(Handle model);
 
         [DllImport(Lib)] public static extern Status labanseg_skeleton_create(ref SkeletonDesc desc, out Handle skeleton);
+        // roles: a pinned labanseg_role_map, as RoleMap holds it (int32 joint[15][4], count[15]).
+        [DllImport(Lib)] public static extern Status labanseg_skeleton_roles(Handle skeleton, IntPtr roles);
         [DllImport(Lib)] public static extern Status labanseg_skeleton_joint_count(Handle skeleton, out int count);
         [DllImport(Lib)] public static extern Status labanseg_skeleton_free(Handle skeleton);
 
