@@ -58,11 +58,11 @@ int run_behaviours(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string json = behaviours_to_json(path, tracks, result);
 
-  if (args.has("--json")) {
+  if (args.flag("--json")) {
     std::fputs(json.c_str(), stdout);
   } else {
-    std::printf("%zu behaviours of %d types (%.2f s of %.1f s take, found in %.3f s)\n", result.behaviours.size(),
-                result.types, tracks.frame_count() / tracks.fps, tracks.frame_count() / tracks.fps, seconds);
+    std::printf("%zu behaviours of %d types in a %.1f s take (found in %.3f s)\n", result.behaviours.size(),
+                result.types, tracks.frame_count() / tracks.fps, seconds);
     std::printf("%4s %9s %9s %8s %8s %5s %6s\n", "id", "start_fr", "end_fr", "start_s", "end_s", "type", "sim");
     for (std::size_t k = 0; k < result.behaviours.size(); ++k) {
       const Behaviour& b = result.behaviours[k];
@@ -78,18 +78,18 @@ int run_behaviours(int argc, char** argv) {
       mapping += (mapping.empty() ? "" : ", ") + std::to_string(t) + "=" +
                  (a.label_of_type[t].empty() ? std::string("(none)") : a.label_of_type[t]);
     }
-    std::fprintf(args.has("--json") ? stderr : stdout,
+    std::fprintf(args.flag("--json") ? stderr : stdout,
                  "frame accuracy against %s: strict %.1f %%, tolerant %.1f %% (%d frames; %d types, %d labels: %s)\n",
                  args.value("--truth").c_str(), 100.0 * a.strict_share(), 100.0 * a.tolerant_share(), a.frames,
                  a.types, a.labels, mapping.c_str());
   }
   if (args.has("--out")) {
     write_file_atomically(args.value("--out"), json);
-    std::fprintf(args.has("--json") ? stderr : stdout, "wrote %s\n", args.value("--out").c_str());
+    std::fprintf(args.flag("--json") ? stderr : stdout, "wrote %s\n", args.value("--out").c_str());
   }
   if (args.has("--picture")) {
     write_behaviours_png(args.value("--picture"), path + ": behaviours", tracks, result, truth);
-    std::fprintf(args.has("--json") ? stderr : stdout, "wrote %s\n", args.value("--picture").c_str());
+    std::fprintf(args.flag("--json") ? stderr : stdout, "wrote %s\n", args.value("--picture").c_str());
   }
   return 0;
 }

@@ -6,6 +6,8 @@
 // (eval_downstream.h).
 // `labanseg eval --suite FILE [--source NAME] ...` takes a benchmark suite's takes instead
 // (benchmark_suite.h): that source's, or every source's; the JSON then names each take's source.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -16,6 +18,8 @@
 #include "eval_downstream.h"
 #include "eval_inputs.h"
 #include "labanseg/authoring/picture/score_chart.h"
+#include "labanseg/authoring/segmentation/behaviours.h"
+#include "labanseg/authoring/segmentation/motion_types.h"
 #include "labanseg/authoring/segmentation/params_file.h"
 
 namespace labanseg::cli {
@@ -50,8 +54,78 @@ std::string fmt(const char* format, double v) {
   return buf;
 }
 
-void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& takes,
-                 double tolerance) {
+// Per take with behaviour truth: labanseg's behaviours (behaviours.h, default options) scored by
+// frame accuracy (type_metrics.h); method-independent, so reported once per take.
+struct BehaviourScore {
+  std::size_t take = 0;  // index into the takes
+  std::size_t behaviours = 0;
+  FrameAccuracy accuracy;
+  double seconds = 0.0;  // find_behaviours' wall time
+};
+
+std::vector<BehaviourScore> behaviour_scores(const std::vector<EvalTake>& takes) {
+  std::vector<BehaviourScore> out;
+  for (std::size_t k = 0; k < takes.size(); ++k) {
+    if (takes[k].behaviours.empty()) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    const BehaviourSegmentation b = find_behaviours(takes[k].tracks);
+    BehaviourScore score;
+    score.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    score.take = k;
+    score.behaviours = b.behaviours.size();
+    score.accuracy = behaviour_frame_accuracy(b.behaviours, takes[k].tracks, takes[k].behaviours);
+    out.push_back(score);
+  }
+  return out;
+}
+
+// Per take with labelled motion truth: the truth spans themselves grouped into motion types
+// (motion_types.h), so that the grouping is scored apart from any method's segmentation.
+struct TruthTypeScore {
+  std::size_t take = 0;
+  TypePurity purity;
+};
+
+std::vector<TruthTypeScore> truth_type_scores(const std::vector<EvalTake>& takes, const MotionTypeOptions& options) {
+  std::vector<TruthTypeScore> out;
+  for (std::size_t k = 0; k < takes.size(); ++k) {
+    const EvalTake& t = takes[k];
+    if (std::none_of(t.truth.begin(), t.truth.end(), [](const TruthSpan& s) { return !s.label.empty(); })) continue;
+    std::vector<Segment> spans;
+    const double to30 = t.tracks.fps / t.tracks.native_fps;
+    for (const TruthSpan& s : t.truth) {
+      Segment seg;
+      seg.start_frame30 = std::clamp(static_cast<int>(std::lround(s.start_frame * to30)), 0, t.tracks.frame_count() - 1);
+      seg.end_frame30 = std::clamp(static_cast<int>(std::lround(s.end_frame * to30)), 0, t.tracks.frame_count() - 1);
+      spans.push_back(seg);
+    }
+    assign_motion_types(t.tracks, spans, options);
+    out.push_back({k, motion_type_purity(spans, t.tracks, t.truth)});
+  }
+  return out;
+}
+
+void print_truth_type_scores(const std::vector<TruthTypeScore>& scores, const std::vector<EvalTake>& takes) {
+  if (scores.empty()) return;
+  std::printf("\nmotion types of the truth spans themselves (motion_types.h) against their labels\n");
+  for (const TruthTypeScore& s : scores) {
+    std::printf("  %s: %d spans, %d types for %d labels, purity %.2f\n", takes[s.take].path.c_str(),
+                s.purity.segments, s.purity.types, s.purity.labels, s.purity.share());
+  }
+}
+
+void print_behaviour_scores(const std::vector<BehaviourScore>& scores, const std::vector<EvalTake>& takes) {
+  if (scores.empty()) return;
+  std::printf("\nbehaviours (labanseg behaviours) against the behaviour truth, frame accuracy (Krüger et al. 2017)\n");
+  for (const BehaviourScore& s : scores) {
+    std::printf("  %s: %zu behaviours of %d types (%d labels): strict %.1f %%, tolerant %.1f %% (%.2f s)\n",
+                takes[s.take].path.c_str(), s.behaviours, s.accuracy.types, s.accuracy.labels,
+                100.0 * s.accuracy.strict_share(), 100.0 * s.accuracy.tolerant_share(), s.seconds);
+  }
+}
+
+void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& takes, double tolerance,
+                 const MotionTypeOptions& options) {
   int spans = 0, annotators = 0;
   for (const EvalTake& t : takes) {
     spans += static_cast<int>(t.truth.size());
@@ -87,6 +161,14 @@ void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& take
   }
   print_row("Boundary F1 (motion truth)", runs, [](const Run& r) { return fmt("%.2f", r.ev.boundary.f1()); });
   print_row("Automatic segments", runs, [](const Run& r) { return std::to_string(r.ev.segments); });
+  if (std::any_of(runs.begin(), runs.end(), [](const Run& r) { return r.ev.types.segments > 0; })) {
+    print_row("Motion type purity", runs, [](const Run& r) {
+      return r.ev.types.segments == 0 ? std::string("-") : fmt("%.2f", r.ev.types.share());
+    });
+    print_row("  types found / labels", runs, [](const Run& r) {
+      return std::to_string(r.ev.types.types) + "/" + std::to_string(r.ev.types.labels);
+    });
+  }
   print_row("Pair AUC", runs, [](const Run& r) {
     return std::isnan(r.ev.pair_auc) ? std::string("n/a") : fmt("%.3f", r.ev.pair_auc);
   });
@@ -109,6 +191,8 @@ void print_table(const std::vector<Run>& runs, const std::vector<EvalTake>& take
              std::to_string(r.ev.behaviour.detected_boundaries);
     });
   }
+  print_truth_type_scores(truth_type_scores(takes, options), takes);
+  print_behaviour_scores(behaviour_scores(takes), takes);
   std::printf("\nparameters\n");
   for (const Run& r : runs) {
     std::printf("  %-9s %s  (%s)\n", r.ev.method.c_str(), params_text(r.ev.params).c_str(),
@@ -126,8 +210,8 @@ nlohmann::json boundary_json(const BoundaryCounts& b) {
           {"detected_near_truth", b.detected_near_truth}};
 }
 
-nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>& takes,
-                       double tolerance) {
+nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>& takes, double tolerance,
+                       const MotionTypeOptions& options) {
   nlohmann::json j;
   j["tolerance_s"] = tolerance;
   nlohmann::json jt = nlohmann::json::array();
@@ -137,6 +221,21 @@ nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>
                   {"manual_spans", t.truth.size()},
                   {"annotators", spans_by_annotator(t.truth).size()},
                   {"behaviours", t.behaviours.size()}});
+  }
+  for (const BehaviourScore& b : behaviour_scores(takes)) {
+    jt[b.take]["behaviour_accuracy"] = {{"behaviours", b.behaviours},
+                                        {"types", b.accuracy.types},
+                                        {"labels", b.accuracy.labels},
+                                        {"frames", b.accuracy.frames},
+                                        {"strict", b.accuracy.strict_share()},
+                                        {"tolerant", b.accuracy.tolerant_share()},
+                                        {"seconds", b.seconds}};
+  }
+  for (const TruthTypeScore& t : truth_type_scores(takes, options)) {
+    jt[t.take]["truth_types"] = {{"spans", t.purity.segments},
+                                 {"types", t.purity.types},
+                                 {"labels", t.purity.labels},
+                                 {"purity", t.purity.share()}};
   }
   j["takes"] = jt;
   nlohmann::json jm = nlohmann::json::array();
@@ -155,6 +254,12 @@ nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>
     m["pair_auc"] = std::isnan(ev.pair_auc) ? nlohmann::json(nullptr) : nlohmann::json(ev.pair_auc);
     m["pairs"] = ev.pairs;
     m["positive_pairs"] = ev.positive_pairs;
+    if (ev.types.segments > 0) {
+      m["motion_types"] = {{"purity", ev.types.share()},
+                           {"segments", ev.types.segments},
+                           {"types", ev.types.types},
+                           {"labels", ev.types.labels}};
+    }
     if (ev.has_behaviours) {
       m["behaviour"] = {{"recall", ev.behaviour.recall()},
                         {"precision", ev.behaviour.precision()},
@@ -173,6 +278,9 @@ nlohmann::json to_json(const std::vector<Run>& runs, const std::vector<EvalTake>
                           {"similarity", te.counts.similarity()},
                           {"manual_spans", te.manual_spans},
                           {"boundary", boundary_json(te.boundary)}};
+      if (te.types.segments > 0) {
+        p["motion_types"] = {{"purity", te.types.share()}, {"types", te.types.types}, {"labels", te.types.labels}};
+      }
       if (te.has_behaviours) {
         p["behaviour_recall"] = te.behaviour.recall();
         p["behaviour_precision"] = te.behaviour.precision();
@@ -196,7 +304,7 @@ int run_eval(int argc, char** argv) {
     return 0;
   }
   args.allow_only({"--json", "--downstream", "--method", "--tolerance", "--chart", "--model", "--threads", "--suite",
-                   "--source", "--roles"});
+                   "--source", "--roles", "--type-distance"});
   const double tolerance = tolerance_option(args);
 
   // Parameter files first: they are small, and a bad one should fail before takes load.
@@ -229,7 +337,12 @@ int run_eval(int argc, char** argv) {
     }
   }
   EffortModel model;
-  const MethodContext context = method_context(args, methods, model);
+  MethodContext context = method_context(args, methods, model);
+  // --type-distance D: motion types cut at D body units (MotionTypeOptions::same_type_below).
+  context.motion_types.same_type_below = args.number("--type-distance", context.motion_types.same_type_below);
+  if (!(context.motion_types.same_type_below > 0.0 && context.motion_types.same_type_below <= 100.0)) {
+    throw UsageError{"--type-distance is a distance in body units, 0 < D <= 100"};
+  }
 
   std::vector<Run> runs;
   for (const std::string& name : methods) {
@@ -253,12 +366,12 @@ int run_eval(int argc, char** argv) {
     downstream = run_downstream(takes, methods, params, context);
   }
   if (args.flag("--json")) {
-    nlohmann::json j = to_json(runs, takes, tolerance);
+    nlohmann::json j = to_json(runs, takes, tolerance, context.motion_types);
     for (std::size_t k = 0; k < take_source.size(); ++k) j["takes"][k]["source"] = take_source[k];
     if (args.flag("--downstream")) j["downstream"] = downstream_json(downstream, takes);
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    print_table(runs, takes, tolerance);
+    print_table(runs, takes, tolerance, context.motion_types);
     if (args.flag("--downstream")) print_downstream(downstream, takes);
     if (args.has("--chart")) std::printf("\nchart     %s\n", args.value("--chart").c_str());
   }

@@ -25,7 +25,7 @@ const Command kCommands[] = {
      "[--arm left|right|both] [--params FILE] [--out FILE.json] [--heatmap FILE.png] [--truth CSV] [--threads N] [--asf FILE.asf] [--take NAME] [--roles FILE.json]"},
     {"bench", labanseg::cli::run_bench, "bench [--only NAME]   benchmarks: figure, target, ratio"},
     {"eval", labanseg::cli::run_eval,
-     "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--roles FILE.json] [--json] [--chart FILE.png] [--downstream] | eval --suite FILE [--source NAME] ... | eval --list-features   Table 3 (and 4): methods against manual segments"},
+     "eval TAKE... --truth CSV... [--behaviours CSV...] [--method all|M,...] [--params FILE...] [--tolerance S] [--model MODEL] [--threads N] [--roles FILE.json] [--json] [--chart FILE.png] [--downstream] [--type-distance D] | eval --suite FILE [--source NAME] ... | eval --list-features   Table 3 (and 4): methods against manual segments"},
     {"tune", labanseg::cli::run_tune,
      "tune TAKE... --truth CSV... --method M --out PARAMS.json [--tolerance S] [--max-evaluations N] [--model MODEL] [--threads N] [--params START.json] [--roles FILE.json] [--fixed NAME,...] [--free NAME,...] | tune --suite FILE [--hold-out NAME | --source NAME] ...   grid descent of a method's granularity parameters (over takes, or a benchmark suite's sources)"},
     {"chain", labanseg::cli::run_chain,

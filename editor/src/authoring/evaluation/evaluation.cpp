@@ -1,10 +1,12 @@
 #include "labanseg/authoring/evaluation/evaluation.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "labanseg/authoring/evaluation/pair_auc.h"
 #include "labanseg/authoring/io/take_loader.h"
 #include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/segmentation/motion_types.h"
 
 namespace labanseg {
 
@@ -123,6 +125,15 @@ MethodEvaluation evaluate_method(const SegmentationMethod& method, const MethodP
       te.behaviour = score_boundaries(truth_b, detected_boundaries, tolerance_s);
       ev.has_behaviours = true;
       ev.behaviour += te.behaviour;
+    }
+    if (std::any_of(t.truth.begin(), t.truth.end(), [](const TruthSpan& s) { return !s.label.empty(); })) {
+      std::vector<Segment> typed = segments;
+      assign_motion_types(t.tracks, typed, context.motion_types);
+      te.types = motion_type_purity(typed, t.tracks, t.truth);
+      ev.types.segments += te.types.segments;
+      ev.types.pure += te.types.pure;
+      ev.types.types += te.types.types;
+      ev.types.labels += te.types.labels;
     }
     ev.counts += te.counts;
     ev.segments += te.segments;

@@ -7,6 +7,11 @@
 namespace labanseg {
 namespace {
 
+// True for the velocity dimensions of pose_descriptors() (3 of every 6 per role): a type is the
+// shape of a motion, its speed is the instance's Effort (a sudden and a sustained punch are one
+// type), so the trajectories compare positions (and the pelvis's travel, which tells a walk).
+bool is_velocity(const PoseDescriptors& d, int j) { return j < d.dimension - 1 && (j % 6) >= 3; }
+
 // The segment's descriptors at `samples` evenly spaced frames from its first to its last
 // (linear interpolation), samples x dimension.
 std::vector<float> resampled(const PoseDescriptors& d, const Segment& s, int samples) {
@@ -21,7 +26,9 @@ std::vector<float> resampled(const PoseDescriptors& d, const Segment& s, int sam
     const float u = static_cast<float>(t - f0);
     const float* x0 = &d.values[static_cast<std::size_t>(f0 * dim)];
     const float* x1 = &d.values[static_cast<std::size_t>(f1 * dim)];
-    for (int j = 0; j < dim; ++j) out[static_cast<std::size_t>(k * dim + j)] = x0[j] + (x1[j] - x0[j]) * u;
+    for (int j = 0; j < dim; ++j) {
+      out[static_cast<std::size_t>(k * dim + j)] = is_velocity(d, j) ? 0.f : x0[j] + (x1[j] - x0[j]) * u;
+    }
   }
   return out;
 }
@@ -72,7 +79,9 @@ int assign_motion_types(const BodyTracks& tracks, std::vector<Segment>& segments
   if (segments.empty() || tracks.frame_count() == 0) return 0;
   const PoseDescriptors descriptors = pose_descriptors(tracks);
   const int n = static_cast<int>(segments.size());
-  const TypeClustering c = cluster_types(segment_distances(descriptors, segments, options), n, options.clustering);
+  TypeClusteringOptions clustering = options.clustering;
+  clustering.merge_below = options.same_type_below;
+  const TypeClustering c = cluster_types(segment_distances(descriptors, segments, options), n, clustering);
   for (int i = 0; i < n; ++i) {
     segments[static_cast<std::size_t>(i)].type = c.type[static_cast<std::size_t>(i)];
     segments[static_cast<std::size_t>(i)].type_similarity = c.similarity[static_cast<std::size_t>(i)];

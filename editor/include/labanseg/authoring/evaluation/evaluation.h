@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "labanseg/authoring/evaluation/boundary_metrics.h"
+#include "labanseg/authoring/evaluation/type_metrics.h"
 #include "labanseg/authoring/io/body_tracks.h"
 #include "labanseg/authoring/io/take.h"
 #include "labanseg/authoring/io/truth_csv.h"
+#include "labanseg/authoring/segmentation/motion_types.h"
 #include "labanseg/authoring/segmentation/segment_matching.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 
@@ -29,6 +31,7 @@ struct EvalTake {
 struct MethodContext {
   const EffortModel* effort_model = nullptr;  // for the LMA methods; not owned; may be null
   int threads = 1;                            // worker threads a method may use
+  MotionTypeOptions motion_types;             // how the segments are grouped for type purity
 };
 
 // Loads a take (load_take, its roles: those of the role-map file `roles_path` when not empty,
@@ -69,6 +72,9 @@ struct TakeEvaluation {
   BoundaryCounts boundary;
   bool has_behaviours = false;
   BoundaryCounts behaviour;
+  // The segments grouped into motion types (motion_types.h) against the truth's labels
+  // (type_metrics.h); empty when the truth has no labels.
+  TypePurity types;
 };
 
 struct MethodEvaluation {
@@ -79,6 +85,7 @@ struct MethodEvaluation {
   BoundaryCounts boundary;  // motion-truth boundaries, summed over takes
   bool has_behaviours = false;
   BoundaryCounts behaviour;  // summed over the takes that have behaviour truth
+  TypePurity types;          // summed over the takes (segments, pure, types and labels each)
   // Pair AUC over every candidate pair of every take (pooled): does the method's score predict
   // that the pair matches some manual span (any annotator, within the tolerance)? NaN when the
   // method exposes no candidate pairs or the pairs are all of one class.

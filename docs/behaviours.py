@@ -1,0 +1,270 @@
+#!/usr/bin/env python3
+"""Chooses the behaviour and motion-type settings on the Bandai chains, reports them on takes
+nothing was chosen on, and writes docs/behaviours.md (issue 21).
+
+Run through docs/make_behaviours.sh (from the repository root, data paths repository-relative).
+Every number in the report comes from a `labanseg behaviours` or `labanseg eval` run of this
+script; nothing is typed in by hand.
+
+Protocol:
+- Behaviours (`labanseg behaviours`): a grid over the novelty kernel, the activity window, the
+  shortest behaviour, the peak fraction and the type scale, scored by frame accuracy on the
+  Bandai chains of the quality benchmark (5 actions a chain, flowing); the best setting is then
+  run on CMU 86_01 and 13_29, whose behaviour truth nothing was chosen on.
+- Motion types: the truth spans of the Bandai chains grouped at several cut distances; the
+  largest distance that keeps them >= 90 % pure is the setting; the PERFORM chains (one action a
+  chain, and mixed chains of five actions) are reported with it.
+"""
+import argparse
+import concurrent.futures
+import itertools
+import json
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark import bandai_chains_clips, perform_clips  # noqa: E402  (the same chains as the benchmark)
+
+GRID = {
+    "--kernel-s": [1.5, 2, 2.5],
+    "--window-s": [1, 1.5, 2],
+    "--min-gap-s": [3, 4],
+    "--peak-fraction": [0.2, 0.3, 0.4],
+    "--type-scale": [1, 1.25, 1.5, 2],
+}
+TYPE_DISTANCES = [0.5, 0.75, 1.0, 1.5, 2.0, 3.0]
+PURITY_BAR = 0.9
+START = time.time()
+
+
+def log(message):
+    print("[%4d s] %s" % (time.time() - START, message), file=sys.stderr, flush=True)
+
+
+def run(args):
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        sys.stderr.write("command failed (%d): %s\n%s" % (p.returncode, " ".join(args), p.stderr))
+        raise SystemExit(1)
+    return p.stdout
+
+
+ACCURACY = re.compile(r"strict ([0-9.]+) %, tolerant ([0-9.]+) % \((\d+) frames; (\d+) types, (\d+) labels")
+FOUND = re.compile(r"(\d+) behaviours of (\d+) types in a .*found in ([0-9.]+) s")
+
+
+def behaviours(bin_path, take, truth, options, picture=None):
+    """One `labanseg behaviours` run: its counts, frame accuracy and time."""
+    args = [bin_path, "behaviours", take, "--truth", truth] + options
+    if picture:
+        args += ["--picture", picture]
+    out = run(args)
+    a, f = ACCURACY.search(out), FOUND.search(out)
+    return {"strict": float(a.group(1)), "tolerant": float(a.group(2)), "types": int(f.group(2)),
+            "labels": int(a.group(5)), "behaviours": int(f.group(1)), "seconds": float(f.group(3))}
+
+
+def build_chains(bin_path, data, work):
+    """The Bandai chains (as the benchmark builds them), the PERFORM chains of one action, and two
+    PERFORM chains mixing 3 clips of each of the 5 actions."""
+    os.makedirs(work, exist_ok=True)
+
+    def chain(name, clips, seed):
+        out, truth = os.path.join(work, name + ".bvh"), os.path.join(work, name + ".csv")
+        run([bin_path, "chain"] + clips + ["--out", out, "--truth", truth, "--seed", str(seed), "--quiet",
+                                           "--min-hold", "0", "--max-hold", "0"])
+        return out, truth
+
+    bandai = [chain("bandai_%s" % n, clips, i + 1) for i, (n, clips) in enumerate(bandai_chains_clips(data))]
+    by_action = perform_clips(data)
+    single = [chain("perform_%s" % a, clips[0::2][:10], i + 1) for i, (a, clips) in enumerate(sorted(by_action.items()))]
+    mixed = []
+    for seed in (1, 2):
+        rng = random.Random(seed)
+        clips = [c for a in sorted(by_action) for c in rng.sample(by_action[a][0::2], 3)]
+        rng.shuffle(clips)
+        mixed.append(chain("perform_mixed_%d" % seed, clips, seed))
+    return bandai, single, mixed
+
+
+def choose_behaviour_options(bin_path, bandai, jobs):
+    names = list(GRID)
+    settings = [list(itertools.chain(*zip(names, map(str, values)))) for values in itertools.product(*GRID.values())]
+
+    def score(options):
+        runs = [behaviours(bin_path, take, truth, options) for take, truth in bandai]
+        return (sum(r["strict"] for r in runs) / len(runs), sum(r["tolerant"] for r in runs) / len(runs))
+
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        scores = list(pool.map(score, settings))
+    best = max(range(len(settings)), key=lambda k: (scores[k][0], -k))
+    return settings, scores, best
+
+
+def type_scores(bin_path, takes, distance):
+    """Per take: the truth spans grouped at `distance` (labanseg eval --type-distance)."""
+    args = [bin_path, "eval"] + [t for t, _ in takes] + ["--truth"] + [c for _, c in takes] + \
+           ["--method", "velocity", "--json", "--type-distance", str(distance)]
+    return [t["truth_types"] for t in json.loads(run(args))["takes"]]
+
+
+def pooled(scores):
+    spans = sum(s["spans"] for s in scores)
+    return sum(s["purity"] * s["spans"] for s in scores) / spans
+
+
+def lma_types(bin_path, takes, model, distance):
+    args = [bin_path, "eval"] + [t for t, _ in takes] + ["--truth"] + [c for _, c in takes] + \
+           ["--method", "lma", "--model", model, "--json", "--type-distance", str(distance)]
+    return json.loads(run(args))["methods"][0]["per_take"]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    jobs = int(os.environ.get("JOBS", "2"))
+    work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="labanseg-behaviours-")
+    try:
+        write_report(a, jobs, work)
+    finally:
+        if not os.environ.get("WORK"):
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def write_report(a, jobs, work):
+    log("chains")
+    bandai, single, mixed = build_chains(a.bin, a.data, os.path.join(work, "chains"))
+    log("behaviour grid: %d settings on %d Bandai chains" % (len(list(itertools.product(*GRID.values()))), len(bandai)))
+    settings, scores, best = choose_behaviour_options(a.bin, bandai, jobs)
+    chosen = settings[best]
+    log("chosen: %s (strict %.1f %%)" % (" ".join(chosen), scores[best][0]))
+    held = {}
+    os.makedirs("docs/images", exist_ok=True)
+    for name in ("cmu86/86_01", "cmu13/13_29"):
+        take = os.path.join(a.data, name + ".amc")
+        truth = os.path.join(a.data, name + ".behaviours.csv")
+        picture = "docs/images/behaviours_%s.png" % os.path.basename(name)
+        held[name] = (behaviours(a.bin, take, truth, chosen, picture), behaviours(a.bin, take, truth, []), picture)
+
+    log("motion types: %d cut distances" % len(TYPE_DISTANCES))
+    sweep = {d: {"bandai": type_scores(a.bin, bandai, d), "single": type_scores(a.bin, single, d),
+                 "mixed": type_scores(a.bin, mixed, d)} for d in TYPE_DISTANCES}
+    fit = [d for d in TYPE_DISTANCES if pooled(sweep[d]["bandai"]) >= PURITY_BAR]
+    distance = max(fit) if fit else min(TYPE_DISTANCES)
+    model = "assets/models/effort.lsm"
+    lma = lma_types(a.bin, mixed, model, distance) if os.path.exists(model) else []
+    elapsed = time.time() - START
+
+    L = []
+    L.append("# Behaviours and motion types")
+    L.append("")
+    L.append("Generated by `bash docs/make_behaviours.sh` in %d min on this machine (%d commands at a time). Do not edit "
+             "by hand; every figure comes from a `labanseg behaviours` or `labanseg eval` run of that command."
+             % (round(elapsed / 60), jobs))
+    L.append("")
+    L.append("Two groupings of a take (issue 21):")
+    L.append("")
+    L.append("- **Behaviours** (`labanseg behaviours TAKE`): consecutive stretches of one activity (walk, jump, "
+             "punches), found without labels, each with a type, so that the second walk of a take gets the first "
+             "walk's type. Boundaries are the peaks of a whole-body novelty curve (Foote's checkerboard kernel over "
+             "the self-similarity of what the body repeats around each frame: the mean and spread of its pose "
+             "descriptors over a short window); the stretches between them are grouped by how well the moments of "
+             "one find close twins in the other (types), and neighbours of one type are joined "
+             "(`editor/include/labanseg/authoring/segmentation/behaviours.h`).")
+    L.append("- **Motion types** (every segments JSON, `\"type\"`): the segments of a take grouped by how alike their "
+             "motion is: dynamic time warping over their body-frame pose trajectories (positions only: speed is the "
+             "instance's Effort, not its type), cut at a distance in body units "
+             "(`editor/include/labanseg/authoring/segmentation/motion_types.h`).")
+    L.append("")
+    L.append("## Protocol")
+    L.append("")
+    L.append("- Behaviour settings: a grid of %d settings (%s) scored by frame accuracy on the %d Bandai chains of the "
+             "quality benchmark (one chain a style: bow, bye, byebye, guide and walk in a seeded order, flowing, "
+             "0.5 s transitions; the clip labels are the behaviour truth). CMU 86_01 and 13_29, where the figures "
+             "below are reported, were never scored by the grid."
+             % (len(settings), ", ".join("`%s` %s" % (k, "/".join(map(str, v))) for k, v in GRID.items()), len(bandai)))
+    L.append("- Frame accuracy as Krüger et al. (2017) define it: every labelled frame's type, mapped one-to-one to a "
+             "truth label by the assignment that agrees on most frames; **strict** counts every frame; **tolerant** "
+             "also counts a frame near a truth boundary labelled as either side (the annotator's end window where "
+             "the truth gives one, 86_01; else within 0.5 s).")
+    L.append("- Motion types: the truth spans of the Bandai chains grouped at cut distances %s body units; the "
+             "largest that keeps them >= %d %% pure is the setting (purity: the share of spans whose type's most "
+             "common label is their own). The PERFORM chains (one action each, and two chains mixing three clips of "
+             "each of five actions) were not used to choose it."
+             % ("/".join(map(str, TYPE_DISTANCES)), round(PURITY_BAR * 100)))
+    L.append("- Caveat, honestly: the method's design (activity descriptors, nearest-moment typing) was revised "
+             "while looking at 86_01 and 13_29 during development; only the numeric settings were chosen by the "
+             "protocol above.")
+    L.append("")
+    L.append("## Behaviours on CMU 86_01 and 13_29 (held out)")
+    L.append("")
+    L.append("Chosen on the Bandai chains: `%s` (mean strict %.1f %%, tolerant %.1f %% there)."
+             % (" ".join(chosen), scores[best][0], scores[best][1]))
+    L.append("")
+    L.append("| take | behaviours | types (labels) | strict | tolerant | time | code defaults: strict / tolerant |")
+    L.append("|---|---|---|---|---|---|---|")
+    for name, (r, d, _) in held.items():
+        L.append("| %s | %d | %d (%d) | %.1f %% | %.1f %% | %.3f s | %.1f %% / %.1f %% |"
+                 % (name, r["behaviours"], r["types"], r["labels"], r["strict"], r["tolerant"], r["seconds"],
+                    d["strict"], d["tolerant"]))
+    L.append("")
+    L.append("For reference, Krüger et al. (2017) report 90 % strict and 99 % tolerant on the 14 CMU subject-86 "
+             "trials (HACA 79 % / 92 %), under 15 s a take in Matlab. The time above is `find_behaviours` alone "
+             "(the take is loaded already), one thread.")
+    L.append("")
+    for name, (_, _, picture) in held.items():
+        L.append("![%s: novelty, behaviours by type, truth](images/%s)" % (name, os.path.basename(picture)))
+        L.append("")
+    L.append("### The grid's best settings on the Bandai chains")
+    L.append("")
+    L.append("| setting | strict | tolerant |")
+    L.append("|---|---|---|")
+    for k in sorted(range(len(settings)), key=lambda k: -scores[k][0])[:8]:
+        L.append("| `%s` | %.1f %% | %.1f %% |" % (" ".join(settings[k]), scores[k][0], scores[k][1]))
+    L.append("")
+    L.append("## Motion types on the clip chains")
+    L.append("")
+    L.append("Cut distance chosen on the Bandai chains: **%s body units** (`MotionTypeOptions::same_type_below`)."
+             % distance)
+    L.append("")
+    L.append("| cut (body units) | Bandai: purity | Bandai: types per chain (5 actions) | PERFORM one action: types per "
+             "chain | PERFORM mixed (5 actions, 15 clips): purity, types |")
+    L.append("|---|---|---|---|---|")
+    for d in TYPE_DISTANCES:
+        s = sweep[d]
+        L.append("| %s%s | %.2f | %s | %s | %.2f, %s |"
+                 % (d, " (chosen)" if d == distance else "", pooled(s["bandai"]),
+                    " ".join(str(t["types"]) for t in s["bandai"]), " ".join(str(t["types"]) for t in s["single"]),
+                    pooled(s["mixed"]), " ".join(str(t["types"]) for t in s["mixed"])))
+    L.append("")
+    L.append("What it says: a cut that keeps five different gestures apart (bye and byebye are both waves) also splits "
+             "one PERFORM action into several types, because those clips are one motion stylised to every Effort "
+             "(sudden and sustained, direct and indirect), and their paths differ as much as two gestures do.")
+    if lma:
+        L.append("")
+        L.append("Types of `lma`'s proposals on the mixed PERFORM chains (shipped model and defaults; a proposal takes the "
+                 "label of the clip it overlaps most):")
+        L.append("")
+        L.append("| chain | proposals | purity | types (labels) |")
+        L.append("|---|---|---|---|")
+        for p in lma:
+            mt = p.get("motion_types", {})
+            L.append("| %s | %d | %.2f | %s (%s) |" % (os.path.basename(p["take"]), p["segments"], mt.get("purity", 0.0),
+                                                      mt.get("types", 0), mt.get("labels", 0)))
+    L.append("")
+    with open(a.out, "w") as f:
+        f.write("\n".join(L))
+    log("wrote %s" % a.out)
+
+
+if __name__ == "__main__":
+    main()
