@@ -35,8 +35,9 @@ GRID = {
     "--kernel-s": [1.5, 2, 2.5],
     "--window-s": [1, 1.5, 2],
     "--min-gap-s": [3, 4],
-    "--peak-fraction": [0.2, 0.3, 0.4],
-    "--type-scale": [1, 1.25, 1.5, 2],
+    "--peak-fraction": [0.3],  # 0.2 and 0.4 moved the Bandai mean by 0.2 points at most (an earlier grid)
+    "--type-scale": [1, 1.25, 1.5],
+    "--refine-s": [0, 1, 2, 3],
 }
 TYPE_DISTANCES = [0.5, 0.75, 1.0, 1.5, 2.0, 3.0]
 PURITY_BAR = 0.9

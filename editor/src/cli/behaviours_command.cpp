@@ -1,6 +1,6 @@
 // `labanseg behaviours TAKE [--json] [--out FILE.json] [--picture FILE.png] [--truth CSV]
 //   [--asf FILE.asf] [--take NAME] [--roles FILE.json] [--kernel-s S] [--window-s S] [--peak-fraction F]
-//   [--min-gap-s S] [--min-silhouette V] [--type-scale X]`: the take's behaviours (behaviours.h),
+//   [--min-gap-s S] [--min-silhouette V] [--type-scale X] [--refine-s S]`: the take's behaviours (behaviours.h),
 //   each with its type; --truth scores them against behaviour truth by frame accuracy
 //   (type_metrics.h).
 #include <chrono>
@@ -20,7 +20,7 @@ namespace labanseg::cli {
 int run_behaviours(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--json"});
   args.allow_only({"--json", "--out", "--picture", "--truth", "--asf", "--take", "--roles", "--kernel-s", "--window-s",
-                   "--peak-fraction", "--min-gap-s", "--min-silhouette", "--type-scale"});
+                   "--peak-fraction", "--min-gap-s", "--min-silhouette", "--type-scale", "--refine-s"});
   BehaviourOptions options;
   // Seconds on the command line, 30 Hz frames inside.
   auto frames = [&](const char* flag, int fallback) {
@@ -31,6 +31,7 @@ int run_behaviours(int argc, char** argv) {
   options.half_width_frames = frames("--kernel-s", options.half_width_frames);
   options.activity_window_frames = frames("--window-s", options.activity_window_frames);
   options.min_gap_frames = frames("--min-gap-s", options.min_gap_frames);
+  options.refine_frames = frames("--refine-s", options.refine_frames);
   options.peak_fraction = args.number("--peak-fraction", options.peak_fraction);
   options.clustering.min_silhouette = args.number("--min-silhouette", options.clustering.min_silhouette);
   options.type_scale = args.number("--type-scale", options.type_scale);
