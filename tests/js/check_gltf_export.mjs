@@ -7,7 +7,10 @@
 //     state machine also written as a --sidecar JSON;
 //   - CMU 86_01 (ASF/AMC, 120 fps): four motion spans of 86_01.motions.csv, three of them kept
 //     with --accept, default names;
-//   - a PERFORM Effort clip (BVH): the whole clip as one segment, named through a JSON names file.
+//   - a PERFORM Effort clip (BVH): the whole clip as one segment, named through a JSON names file;
+//   - the sample take again, its true spans typed by label (motion types), exported with one
+//     state per type (--states types --order random): each clip's extras carry its type and
+//     variation, each type's state lists its clips as variations.
 // The segments carry made-up Effort outputs (test inputs, checked to come back unchanged).
 // For each .glb:
 //   - the validator must report 0 errors and 0 warnings (infos and hints are printed);
@@ -64,6 +67,7 @@ function segmentsFile(take, fps, frames, spans) {
     segments: spans.map((s, i) => ({
       id: i + 1, start_frame: s.start, end_frame: s.end, start_s: (s.start - 1) / fps,
       end_s: (s.end - 1) / fps, confidence: 0.5, limb: s.limb, effort: effortOf(i + 1),
+      ...(s.type === undefined ? {} : { type: s.type, type_similarity: 1 }),
     })),
   };
 }
@@ -97,6 +101,16 @@ function makeCases(args) {
       label: 'sample.bvh', take, fps: 30, frames: 1549, spans, ids: spans.map((_, i) => i + 1), names,
       options: ['--names', path.join(out, 'sample.names.txt'), '--sidecar', path.join(out, 'sample.state_machine.json')],
       sidecar: path.join(out, 'sample.state_machine.json'),
+    });
+    // Motion types: the labels in order of first appearance are types 0, 1, ...
+    const labels = [...new Set(truth.map((r) => r.label))];
+    const typed = spans.map((s, i) => ({ ...s, type: labels.indexOf(truth[i].label) }));
+    cases.push({
+      label: 'sample.bvh (one state per type)', stem: 'sample_types', take, fps: 30, frames: 1549, spans: typed,
+      ids: typed.map((_, i) => i + 1), names, states: 'types',
+      options: ['--names', path.join(out, 'sample.names.txt'), '--states', 'types', '--order', 'random',
+                '--sidecar', path.join(out, 'sample_types.state_machine.json')],
+      sidecar: path.join(out, 'sample_types.state_machine.json'),
     });
   }
   if (existsSync(args.data)) {
@@ -159,6 +173,14 @@ function checkThree(THREE, gltf, c, ours, sidecar) {
         x.source_take !== path.basename(c.take) || x.limb !== span.limb) {
       fail(`${label}: '${clip.name}' extras ${JSON.stringify(x)} do not describe segment ${id}`);
     }
+    if (span.type !== undefined) {
+      const variation = c.spans.slice(0, id - 1).filter((o) => o.type === span.type).length;
+      if (x.type !== span.type || x.variation !== variation) {
+        fail(`${label}: '${clip.name}' extras type ${x.type} variation ${x.variation}, expected ${span.type} ${variation}`);
+      }
+    } else if (x.type !== undefined || x.variation !== undefined) {
+      fail(`${label}: '${clip.name}' has a type in its extras but its segment has none`);
+    }
     const effort = effortOf(id);
     for (const f of kFactors) {
       if (JSON.stringify(x.effort[f]) !== JSON.stringify(effort[f])) fail(`${label}: '${clip.name}' effort.${f} changed`);
@@ -166,9 +188,20 @@ function checkThree(THREE, gltf, c, ours, sidecar) {
       if (x.elements[f] !== winner) fail(`${label}: '${clip.name}' elements.${f} is ${x.elements[f]}, expected ${winner}`);
     }
   });
-  // State machine on the scene: one state per clip, chained on end; equal to the sidecar.
+  // State machine on the scene: one state per clip, chained on end (or one state per type, its
+  // clips the variations in take order); equal to the sidecar.
   const machine = gltf.scene.userData.labanseg?.state_machine;
-  if (!machine || machine.states.map((s) => s.name).join() !== c.names.join() ||
+  if (c.states === 'types') {
+    const types = [...new Set(c.spans.map((s) => s.type))];
+    const expected = types.map((t) => c.spans.flatMap((s, k) => (s.type === t ? [k] : [])));
+    const got = machine?.states?.map((s) => s.variations);
+    if (JSON.stringify(got) !== JSON.stringify(expected) || machine.states.some((s, k) => s.type !== types[k] ||
+        s.order !== 'random' || s.clip !== expected[k][0])) {
+      fail(`${label}: scene state machine ${JSON.stringify(machine)} is not one state per type`);
+    }
+    console.log(`ok   ${label}: ${machine.states.length} states of ${c.spans.length} clips: ` +
+                machine.states.map((s) => `${s.name} x${s.variations.length}`).join(', '));
+  } else if (!machine || machine.states.map((s) => s.name).join() !== c.names.join() ||
       machine.transitions.length !== c.names.length - 1 || machine.initial !== c.names[0]) {
     fail(`${label}: scene state machine ${JSON.stringify(machine)} is not the default chain`);
   }
@@ -238,7 +271,7 @@ rmSync(args.out, { recursive: true, force: true });
 mkdirSync(args.out, { recursive: true });
 const cases = makeCases(args);
 for (const c of cases) {
-  const stem = path.basename(c.take).replace(/\.[^.]+$/, '');
+  const stem = c.stem ?? path.basename(c.take).replace(/\.[^.]+$/, '');
   const segments = path.join(args.out, `${stem}.segments.json`);
   writeFileSync(segments, JSON.stringify(segmentsFile(c.take, c.fps, c.frames, c.spans), null, 1));
   const glb = path.join(args.out, `${stem}.glb`);

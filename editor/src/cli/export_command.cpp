@@ -1,6 +1,8 @@
 // `labanseg export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE]
-//   [--state-machine IN.json] [--sidecar OUT.json] [--asf FILE.asf] [--take NAME] --out FILE.glb`:
-// the accepted segments of a take as glTF clips with their state machine (docs/export.md).
+//   [--state-machine IN.json | --states clips|types [--order sequence|random]] [--sidecar OUT.json]
+//   [--asf FILE.asf] [--take NAME] --out FILE.glb`:
+// the accepted segments of a take as glTF clips with their state machine (docs/export.md);
+// `--states types` makes one state per motion type of the segments file, its clips the variations.
 // Everything is read and checked before anything is written; each output is written
 // atomically, so an existing file is either replaced whole or left as it was.
 #include <cstdio>
@@ -19,7 +21,8 @@ namespace labanseg::cli {
 int run_export(int argc, char** argv) {
   const Args args(argc, argv, 2, {});
   args.allow_only(
-      {"--segments", "--accept", "--names", "--state-machine", "--sidecar", "--asf", "--take", "--out"});
+      {"--segments", "--accept", "--names", "--state-machine", "--states", "--order", "--sidecar", "--asf",
+       "--take", "--out"});
   if (args.positional().size() != 1) throw UsageError{"expected one TAKE file"};
   if (!args.has("--segments")) throw UsageError{"--segments FILE.json is required"};
   const std::string out = args.value("--out");
@@ -30,6 +33,16 @@ int run_export(int argc, char** argv) {
   if (args.has("--sidecar") && sidecar.empty()) throw UsageError{"--sidecar needs a file name"};
   if (!sidecar.empty() && std::filesystem::path(sidecar) == std::filesystem::path(out)) {
     throw UsageError{"--sidecar and --out name the same file"};
+  }
+
+  const std::string states = args.value("--states", "clips");
+  if (states != "clips" && states != "types") throw UsageError{"--states is clips or types"};
+  VariationOrder order = VariationOrder::kSequence;
+  if (!variation_order_from_name(args.value("--order", "sequence"), order)) {
+    throw UsageError{"--order is sequence or random"};
+  }
+  if (args.has("--state-machine") && (args.has("--states") || args.has("--order"))) {
+    throw UsageError{"--state-machine gives the states: --states and --order do not apply"};
   }
 
   const ClipSelection selection = parse_clip_selection(args.value("--accept", "all"), "--accept");
@@ -54,6 +67,11 @@ int run_export(int argc, char** argv) {
     std::vector<std::string> clip_names;
     for (const ExportClip& clip : clips) clip_names.push_back(clip.name);
     machine = default_state_machine(clip_names);
+    if (states == "types") {
+      std::map<int, VariationOrder> orders;
+      for (const int type : clip_types(clips)) orders[type] = order;
+      machine = group_states_by_type(machine, clip_types(clips), {}, orders);
+    }
   }
 
   const std::string glb = build_glb(take, clips, machine);

@@ -681,3 +681,65 @@ TEST_CASE("--accept non-overlapping keeps the most confident segments that do no
   CHECK(touching[2].segment_id == 3);
   CHECK(touching[2].start_frame == touching[1].end_frame);
 }
+
+TEST_CASE("typed clips carry their motion type and variation; one state per type holds them") {
+  const Take take = load_take(test::source_path("assets/takes/sample.bvh"));
+  const std::vector<TruthSpan> spans =
+      read_truth_csv(test::source_path("assets/takes/sample.truth.csv"), take.fps);
+  SegmentsFile segments = segments_for(take, spans);
+  // The truth label is the type: every "punch", "wave", "kick" span; others untyped.
+  const std::map<std::string, int> type_of = {{"punch", 0}, {"wave", 1}, {"kick", 2}};
+  std::string ids;
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    const auto t = type_of.find(spans[k].label);
+    if (t == type_of.end() && spans[k].label != "point") continue;
+    segments.segments[k].segment.type = t == type_of.end() ? -1 : t->second;
+    ids += (ids.empty() ? "" : ",") + std::to_string(k + 1);
+  }
+  const std::vector<ExportClip> clips =
+      clips_from_segments(take, segments, "s.json", parse_clip_selection(ids, "--accept"), {}, "");
+  std::map<int, int> seen;
+  for (const ExportClip& c : clips) {
+    if (c.type < 0) {
+      CHECK(c.variation == -1);
+      continue;
+    }
+    CHECK(c.variation == seen[c.type]++);  // clips are in take order: variations count up
+  }
+  REQUIRE(seen.size() == 3);
+  const int punches = seen[0];
+  CHECK(punches >= 2);
+
+  const StateMachine machine =
+      group_states_by_type(default_state_machine(clip_names(clips)), clip_types(clips), {{0, "punch"}},
+                           {{0, VariationOrder::kRandom}});
+  const tinygltf::Model m = parse_glb(build_glb(take, clips, machine));
+  for (std::size_t a = 0; a < clips.size(); ++a) {
+    const tinygltf::Value& x = m.animations[a].extras.Get("labanseg");
+    if (clips[a].type < 0) {
+      CHECK_FALSE(x.Has("type"));
+      CHECK_FALSE(x.Has("variation"));
+    } else {
+      CHECK(x.Get("type").GetNumberAsInt() == clips[a].type);
+      CHECK(x.Get("variation").GetNumberAsInt() == clips[a].variation);
+    }
+  }
+  // The scene's state machine: the punch state lists every punch clip, at random.
+  const tinygltf::Value& sm = m.scenes[0].extras.Get("labanseg").Get("state_machine");
+  int punch_state = -1;
+  for (std::size_t s = 0; s < sm.Get("states").ArrayLen(); ++s) {
+    if (sm.Get("states").Get(static_cast<int>(s)).Get("name").Get<std::string>() == "punch") punch_state = static_cast<int>(s);
+  }
+  REQUIRE(punch_state >= 0);
+  const tinygltf::Value& punch = sm.Get("states").Get(punch_state);
+  CHECK(punch.Get("type").GetNumberAsInt() == 0);
+  CHECK(punch.Get("order").Get<std::string>() == "random");
+  REQUIRE(punch.Get("variations").ArrayLen() == static_cast<std::size_t>(punches));
+  for (int v = 0; v < punches; ++v) {
+    const int clip = punch.Get("variations").Get(v).GetNumberAsInt();
+    CHECK(clips[static_cast<std::size_t>(clip)].type == 0);
+    CHECK(clips[static_cast<std::size_t>(clip)].variation == v);
+  }
+  CHECK(sm.Get("states").ArrayLen() == machine.states.size());
+  CHECK(machine.states.size() == clips.size() - static_cast<std::size_t>(punches + seen[1] + seen[2]) + 3);
+}

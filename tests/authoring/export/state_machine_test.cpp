@@ -150,3 +150,84 @@ TEST_CASE("state machine JSON errors are one line naming the field") {
       },
       "transition 1: missing field 'condition'");
 }
+
+TEST_CASE("one state per motion type: variations in take order, transitions mapped onto the states") {
+  // Clips in take order: kick, punch, kick, idle (untyped), kick, punch.
+  const std::vector<std::string> names = {"kick", "punch_a", "kick_2", "idle", "kick_3", "punch_b"};
+  const std::vector<int> types = {4, 7, 4, -1, 4, 7};
+  StateMachine per_clip = default_state_machine(names);  // 0->1->2->3->4->5 on end
+  per_clip.transitions.push_back({5, 0, {ConditionKind::kEvent, "again"}});
+  per_clip.transitions.push_back({5, 2, {ConditionKind::kEvent, "again"}});  // the same once grouped
+  per_clip.initial = 2;
+  const StateMachine m = group_states_by_type(per_clip, types, {{4, "kick"}}, {{4, VariationOrder::kRandom}});
+  REQUIRE(m.states.size() == 3);
+  // Where each type's first clip was; the type's name, else type_<id>; untyped clips keep theirs.
+  CHECK(m.states[0].name == "kick");
+  CHECK(m.states[0].type == 4);
+  CHECK(m.states[0].variations == std::vector<int>{0, 2, 4});
+  CHECK(m.states[0].clip == 0);
+  CHECK(m.states[0].order == VariationOrder::kRandom);
+  CHECK(m.states[1].name == "type_7");
+  CHECK(m.states[1].variations == std::vector<int>{1, 5});
+  CHECK(m.states[1].order == VariationOrder::kSequence);
+  CHECK(m.states[2].name == "idle");
+  CHECK(m.states[2].type == -1);
+  CHECK(m.states[2].clips() == std::vector<int>{3});
+  // On end: kick->punch, punch->kick, kick->idle, idle->kick (then kick->punch again: dropped);
+  // the two "again" events are equal once grouped: one kept.
+  REQUIRE(m.transitions.size() == 5);
+  CHECK(m.transitions[0].from == 0);
+  CHECK(m.transitions[0].to == 1);
+  CHECK(m.transitions[1].from == 1);
+  CHECK(m.transitions[1].to == 0);
+  CHECK(m.transitions[2].from == 0);
+  CHECK(m.transitions[2].to == 2);
+  CHECK(m.transitions[3].from == 2);
+  CHECK(m.transitions[3].to == 0);
+  CHECK(m.transitions[4].condition.kind == ConditionKind::kEvent);
+  CHECK(m.initial == 0);  // clip 2 is a kick
+  CHECK_NOTHROW(validate_state_machine(m, 6, "grouped"));
+
+  // Round trip: variations, type and order come back.
+  const StateMachine back = state_machine_from_json(state_machine_to_json(m), "grouped.json");
+  CHECK(same(back, m));
+  for (std::size_t s = 0; s < m.states.size(); ++s) {
+    CHECK(back.states[s].variations == m.states[s].variations);
+    CHECK(back.states[s].type == m.states[s].type);
+    CHECK(back.states[s].order == m.states[s].order);
+  }
+
+  // A type named like a clip of its own is made unique; a type of one clip is a plain state.
+  const StateMachine named = group_states_by_type(default_state_machine({"kick", "wave"}), {-1, 1}, {{1, "kick"}});
+  CHECK(named.states[0].name == "kick");
+  CHECK(named.states[1].name == "kick_2");
+  CHECK(named.states[1].type == 1);
+  CHECK(named.states[1].variations.empty());
+}
+
+TEST_CASE("state machines written before motion types still read; bad variations are refused") {
+  // A version 1 file without "variations", "type" or "order": each state plays its clip.
+  const StateMachine old = state_machine_from_json(
+      R"({"format": "labanseg-state-machine", "version": 1, "initial": "a",
+          "states": [{"name": "a", "clip": 0}, {"name": "b", "clip": 1}], "transitions": []})",
+      "old.json");
+  REQUIRE(old.states.size() == 2);
+  CHECK(old.states[1].clips() == std::vector<int>{1});
+  CHECK(old.states[1].type == -1);
+  CHECK(old.states[1].order == VariationOrder::kSequence);
+
+  expect_input_error(
+      [] {
+        state_machine_from_json(
+            R"({"format": "labanseg-state-machine", "version": 1, "initial": "a",
+                "states": [{"name": "a", "clip": 0, "variations": [0, 1], "order": "shuffle"}],
+                "transitions": []})",
+            "o.json");
+      },
+      "o.json: state 1: unknown order 'shuffle' (expected sequence or random)");
+  StateMachine m = default_state_machine({"a", "b"});
+  m.states[0].variations = {0, 5};
+  expect_input_error([&] { validate_state_machine(m, 2, "v.json"); }, "v.json: state 1 'a' plays clip 5, expected 0..1");
+  m.states[0].variations = {1, 0};
+  expect_input_error([&] { validate_state_machine(m, 2, "v.json"); }, "v.json: state 1 'a': its clip 0 is not its first variation");
+}

@@ -301,6 +301,10 @@ nlohmann::json clip_extras(const Take& take, const ExportClip& clip) {
   j["segment_id"] = clip.segment_id;
   j["limb"] = clip.limb;
   j["confidence"] = clip.confidence;
+  if (clip.type >= 0) {
+    j["type"] = clip.type;
+    j["variation"] = clip.variation;
+  }
   if (clip.has_effort) {
     for (int f = 0; f < kEffortFactorCount; ++f) {
       const auto factor = static_cast<EffortFactor>(f);

@@ -212,10 +212,30 @@ std::vector<ExportClip> clips_from_segments(const Take& take, const SegmentsFile
     clip.confidence = s->segment.confidence;
     clip.has_effort = s->segment.has_effort;
     clip.effort = s->segment.effort;
+    clip.type = s->segment.type;
     clips.push_back(clip);
   }
+  assign_variations(clips);
   validate_export_clips(take, clips, segments_path);
   return clips;
+}
+
+void assign_variations(std::vector<ExportClip>& clips) {
+  std::vector<std::size_t> order(clips.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return clips[a].start_frame < clips[b].start_frame; });
+  std::map<int, int> seen;  // per type: variations numbered so far
+  for (std::size_t i : order) {
+    ExportClip& clip = clips[i];
+    clip.variation = clip.type >= 0 ? seen[clip.type]++ : -1;
+  }
+}
+
+std::vector<int> clip_types(const std::vector<ExportClip>& clips) {
+  std::vector<int> types;
+  for (const ExportClip& clip : clips) types.push_back(clip.type);
+  return types;
 }
 
 }  // namespace labanseg

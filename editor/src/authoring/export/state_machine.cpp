@@ -1,5 +1,6 @@
 #include "labanseg/authoring/export/state_machine.h"
 
+#include <algorithm>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -57,6 +58,20 @@ const char* condition_kind_name(ConditionKind kind) {
   return "unknown";
 }
 
+const char* variation_order_name(VariationOrder order) {
+  return order == VariationOrder::kRandom ? "random" : "sequence";
+}
+
+bool variation_order_from_name(std::string_view name, VariationOrder& out) {
+  for (VariationOrder o : {VariationOrder::kSequence, VariationOrder::kRandom}) {
+    if (name == variation_order_name(o)) {
+      out = o;
+      return true;
+    }
+  }
+  return false;
+}
+
 int StateMachine::find(std::string_view name) const {
   for (std::size_t s = 0; s < states.size(); ++s) {
     if (states[s].name == name) return static_cast<int>(s);
@@ -74,6 +89,64 @@ StateMachine default_state_machine(const std::vector<std::string>& clip_names) {
     }
   }
   return machine;
+}
+
+StateMachine group_states_by_type(const StateMachine& per_clip, const std::vector<int>& clip_types,
+                                  const std::map<int, std::string>& type_names,
+                                  const std::map<int, VariationOrder>& orders) {
+  const auto type_of = [&](const StateMachineState& s) {
+    return s.clip >= 0 && s.clip < static_cast<int>(clip_types.size())
+               ? clip_types[static_cast<std::size_t>(s.clip)]
+               : -1;
+  };
+  StateMachine out;
+  std::vector<int> merged(per_clip.states.size());  // per_clip state -> out state
+  std::map<int, int> state_of_type;
+  for (std::size_t s = 0; s < per_clip.states.size(); ++s) {
+    const StateMachineState& state = per_clip.states[s];
+    const int type = type_of(state);
+    const auto known = state_of_type.find(type);
+    if (type >= 0 && known != state_of_type.end()) {
+      out.states[static_cast<std::size_t>(known->second)].variations.push_back(state.clip);
+      merged[s] = known->second;
+      continue;
+    }
+    StateMachineState grouped = state;
+    if (type >= 0) {
+      const auto named = type_names.find(type);
+      grouped.name = named != type_names.end() ? named->second : "type_" + std::to_string(type);
+      grouped.type = type;
+      grouped.variations = {state.clip};
+      const auto order = orders.find(type);
+      grouped.order = order != orders.end() ? order->second : VariationOrder::kSequence;
+      state_of_type[type] = static_cast<int>(out.states.size());
+    }
+    merged[s] = static_cast<int>(out.states.size());
+    out.states.push_back(grouped);
+  }
+  // Unique names: a type's name may be a clip's (the clip the animator named first). A type
+  // of one clip is a plain one-clip state (as state_machine_from_json reads it back).
+  std::set<std::string> used;
+  for (StateMachineState& state : out.states) {
+    if (state.variations.size() == 1) state.variations.clear();
+    const std::string base = state.name;
+    for (int k = 2; !used.insert(state.name).second; ++k) state.name = base + "_" + std::to_string(k);
+  }
+  const auto state_at = [&](int s) {
+    return s >= 0 && s < static_cast<int>(merged.size()) ? merged[static_cast<std::size_t>(s)] : s;
+  };
+  for (const StateMachineTransition& t : per_clip.transitions) {
+    StateMachineTransition mapped{state_at(t.from), state_at(t.to), t.condition};
+    if (mapped.from == mapped.to) continue;
+    const bool repeated =
+        std::any_of(out.transitions.begin(), out.transitions.end(), [&](const StateMachineTransition& o) {
+          return o.from == mapped.from && o.to == mapped.to && o.condition.kind == mapped.condition.kind &&
+                 o.condition.value == mapped.condition.value;
+        });
+    if (!repeated) out.transitions.push_back(mapped);
+  }
+  out.initial = state_at(per_clip.initial);
+  return out;
 }
 
 bool is_effort_condition_value(std::string_view value) {
@@ -97,10 +170,17 @@ void validate_state_machine(const StateMachine& machine, int clip_count,
       throw InputError::in_file(
           source, where + ": the name " + quoted(state.name) + " is used by another state");
     }
-    if (state.clip < 0 || state.clip >= clip_count) {
-      throw InputError::in_file(source, where + " " + quoted(state.name) + " plays clip " +
-                                            std::to_string(state.clip) + ", expected 0.." +
-                                            std::to_string(clip_count - 1));
+    for (int clip : state.clips()) {
+      if (clip < 0 || clip >= clip_count) {
+        throw InputError::in_file(source, where + " " + quoted(state.name) + " plays clip " +
+                                              std::to_string(clip) + ", expected 0.." +
+                                              std::to_string(clip_count - 1));
+      }
+    }
+    if (!state.variations.empty() && state.variations.front() != state.clip) {
+      throw InputError::in_file(source, where + " " + quoted(state.name) + ": its clip " +
+                                            std::to_string(state.clip) +
+                                            " is not its first variation");
     }
   }
   const int n = static_cast<int>(machine.states.size());
@@ -148,7 +228,11 @@ std::string state_machine_to_json(const StateMachine& machine) {
   j["initial"] = name(machine.initial);
   j["states"] = nlohmann::json::array();
   for (const StateMachineState& s : machine.states) {
-    j["states"].push_back({{"name", s.name}, {"clip", s.clip}});
+    nlohmann::json state = {{"name", s.name}, {"clip", s.clip}};
+    if (s.type >= 0) state["type"] = s.type;
+    state["variations"] = s.clips();
+    state["order"] = variation_order_name(s.order);
+    j["states"].push_back(state);
   }
   j["transitions"] = nlohmann::json::array();
   for (const StateMachineTransition& t : machine.transitions) {
@@ -186,8 +270,24 @@ StateMachine state_machine_from_json(std::string_view text, const std::string& s
   for (std::size_t s = 0; s < states.size(); ++s) {
     const std::string where = "state " + std::to_string(s + 1);
     if (!states[s].is_object()) throw InputError::in_file(source, where + ": not an object");
-    machine.states.push_back({field<std::string>(states[s], "name", where, source),
-                              field<int>(states[s], "clip", where, source)});
+    StateMachineState state;
+    state.name = field<std::string>(states[s], "name", where, source);
+    state.clip = field<int>(states[s], "clip", where, source);
+    // Optional (motion types); absent in files written before them.
+    if (states[s].contains("type")) state.type = field<int>(states[s], "type", where, source);
+    if (states[s].contains("variations")) {
+      state.variations = field<std::vector<int>>(states[s], "variations", where, source);
+    }
+    if (states[s].contains("order")) {
+      const std::string order = field<std::string>(states[s], "order", where, source);
+      if (!variation_order_from_name(order, state.order)) {
+        throw InputError::in_file(source, where + ": unknown order " + quoted(order) +
+                                              " (expected sequence or random)");
+      }
+    }
+    // One variation is the plain one-clip state: keep the list empty, as made in code.
+    if (state.variations.size() == 1 && state.variations.front() == state.clip) state.variations.clear();
+    machine.states.push_back(state);
   }
   const auto state_index = [&](const std::string& name, const std::string& where) {
     const int s = machine.find(name);

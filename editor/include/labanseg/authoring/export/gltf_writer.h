@@ -7,7 +7,8 @@
 //     rotation (unit, sign-continuous quaternions) and the translation of every root (and of any
 //     other joint whose translation moves), one key per native frame;
 //   - metadata in `extras` (schema: docs/export.md): per animation the source take, frame range,
-//     limb, Effort outputs and winning elements, confidence; on the scene the state machine.
+//     limb, Effort outputs and winning elements, confidence, motion type and variation; on the
+//     scene the state machine.
 // The CLI (`labanseg export`) and the editor share this writer.
 #pragma once
 
@@ -33,7 +34,16 @@ struct ExportClip {
   bool has_effort = false;
   // Factor-major (space, time, weight, flow) x (indulging, neutral, condensing), as Segment.
   std::array<float, 12> effort{};
+  int type = -1;       // motion type (Segment::type); -1 = not grouped
+  int variation = -1;  // 0-based index among the clips of its type in take order (assign_variations)
 };
+
+// Sets every typed clip's `variation` to its rank among the clips of its type by start frame
+// (ties: the order given), and -1 for untyped ones.
+void assign_variations(std::vector<ExportClip>& clips);
+
+// The clips' types in their order (what group_states_by_type reads).
+std::vector<int> clip_types(const std::vector<ExportClip>& clips);
 
 // Throws InputError "SOURCE: message" naming the clip when: there is no clip, a name is empty,
 // has a control character or is used twice, a clip starts before frame 1, ends after the
@@ -92,8 +102,9 @@ std::string default_clip_name(const StoredSegment& segment);
 // decreasing confidence, ties to the earlier start, and skips one that shares more than a
 // boundary frame with a segment already taken — the per-limb segments of `labanseg segment`
 // overlap), names them (`names` by id, else
-// default_clip_name; a name for an id not in the file is an error naming `names_path`) and
-// validates them with validate_export_clips(take, clips, segments_path).
+// default_clip_name; a name for an id not in the file is an error naming `names_path`), keeps
+// their motion types (assign_variations numbers the variations) and validates them with
+// validate_export_clips(take, clips, segments_path).
 std::vector<ExportClip> clips_from_segments(const Take& take, const SegmentsFile& segments,
                                             const std::string& segments_path,
                                             const ClipSelection& selection,
