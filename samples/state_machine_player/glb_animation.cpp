@@ -138,8 +138,28 @@ bool GlbAnimation::load(const std::string& path, std::string& error) {
       error = path + ": state " + std::to_string(s + 1) + " has no name or no valid clip";
       return false;
     }
+    // Variations (motion types): optional; a state without them plays its clip.
+    std::vector<int> variations;
+    const tinygltf::Value& listed = state.Get("variations");
+    for (std::size_t v = 0; listed.IsArray() && v < listed.ArrayLen(); ++v) {
+      const tinygltf::Value& index = listed.Get(static_cast<int>(v));
+      const int c = index.IsNumber() ? index.GetNumberAsInt() : -1;
+      if (c < 0 || c >= static_cast<int>(clips_.size())) {
+        error = path + ": state " + std::to_string(s + 1) + " lists a variation that is not a clip";
+        return false;
+      }
+      variations.push_back(c);
+    }
+    if (variations.empty()) variations.push_back(clip);
+    const std::string order = state.Get("order").IsString() ? state.Get("order").Get<std::string>() : "sequence";
+    if (order != "sequence" && order != "random") {
+      error = path + ": state " + std::to_string(s + 1) + " has order '" + order + "' (expected sequence or random)";
+      return false;
+    }
     machine_.states.push_back(state.Get("name").Get<std::string>());
     machine_.state_clip.push_back(clip);
+    machine_.state_variations.push_back(std::move(variations));
+    machine_.state_random.push_back(order == "random");
   }
   for (std::size_t t = 0; t < sm.Get("transitions").ArrayLen(); ++t) {
     const tinygltf::Value& tr = sm.Get("transitions").Get(static_cast<int>(t));

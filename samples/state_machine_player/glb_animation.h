@@ -29,15 +29,21 @@ struct Clip {
   std::string effort;  // winning Effort elements from the extras, e.g. "direct sudden"
 };
 
-// The state machine stored in the scene's extras (docs/export.md): states play clips;
-// transitions fire on "on_end", "effort" (value: an element such as "sudden") or "event".
+// The state machine stored in the scene's extras (docs/export.md): states play clips — one, or
+// one of their variations (the instances of a motion type), picked in sequence or at random
+// each time the state is entered; transitions fire on "on_end", "effort" (value: an element
+// such as "sudden") or "event".
 struct Transition {
   int from = 0, to = 0;  // state indices
   std::string kind, value;
 };
 struct StateMachine {
   std::vector<std::string> states;
-  std::vector<int> state_clip;  // clip index per state
+  std::vector<int> state_clip;  // clip index per state (its first variation)
+  // Per state: the clips it may play, in take order (just state_clip when the file has no
+  // "variations": exports before motion types), and whether it picks them at random.
+  std::vector<std::vector<int>> state_variations;
+  std::vector<bool> state_random;
   std::vector<Transition> transitions;
   int initial = 0;
 };
@@ -51,7 +57,8 @@ class GlbAnimation {
  public:
   // Reads `path`; returns false with `error` set when the file cannot be read or is not a
   // labanseg export (no skin, a sampler that is not LINEAR, scale or matrix on a node, no
-  // state machine or one naming a state or clip that does not exist).
+  // state machine or one naming a state, clip or variation that does not exist, or an order
+  // other than "sequence" and "random").
   bool load(const std::string& path, std::string& error);
 
   const std::vector<Clip>& clips() const { return clips_; }

@@ -2,13 +2,15 @@
 // it starts in the initial state, plays that state's clip, and follows transitions when their
 // condition holds — the clip ending (on_end), the game reporting an Effort element of the
 // player's motion (effort, e.g. the runtime's segment event says "sudden"), or a named game
-// event (event). Inputs are scripted on the command line. Every simulation step samples the
+// event (event). A state holding the variations of a motion type (eight kicks in one kick state)
+// picks one each time it is entered: the next in take order (sequence) or one at random (a
+// seeded generator, --seed), and says which. Inputs are scripted on the command line. Every simulation step samples the
 // pose (forward kinematics on the glTF nodes); the pose is summarised when a state is entered
 // and left. Reads the file with tinygltf only (glb_animation.h): copy both files into a game.
 //
 // Usage: state_machine_player FILE.glb [--input SECONDS:effort:ELEMENT]... [--input
 // SECONDS:event:NAME]...
-//                             [--seconds S (default 20)] [--rate HZ (default 30)]
+//                             [--seconds S (default 20)] [--rate HZ (default 30)] [--seed N (default 1)]
 // Exit code 0 after the run, 1 when the file cannot be read or a pose is not finite, 2 for a
 // bad command line. The run stops after S seconds, or earlier when a clip has ended with no
 // on_end transition and no input is left.
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -45,7 +48,7 @@ int usage(const char* message) {
   std::fprintf(stderr,
                "state_machine_player: %s\nusage: state_machine_player FILE.glb [--input "
                "SECONDS:effort:ELEMENT] "
-               "[--input SECONDS:event:NAME] [--seconds S] [--rate HZ]\n",
+               "[--input SECONDS:event:NAME] [--seconds S] [--rate HZ] [--seed N]\n",
                message);
   return 2;
 }
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
   if (argc < 2) return usage("expected FILE.glb");
   std::vector<Input> inputs;
   double seconds = 20.0, rate = 30.0;
+  unsigned long seed = 1;  // of the generator random states pick their variations with
   for (int i = 2; i < argc; i += 2) {
     const std::string option = argv[i];
     if (i + 1 >= argc) return usage(("missing the value of " + option).c_str());
@@ -92,6 +96,10 @@ int main(int argc, char** argv) {
     } else if (option == "--seconds") {
       seconds = std::atof(value.c_str());
       if (!(seconds > 0.0 && seconds <= 3600.0)) return usage("--seconds is in (0, 3600]");
+    } else if (option == "--seed") {
+      char* end = nullptr;
+      seed = std::strtoul(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0') return usage("--seed is a non-negative integer");
     } else if (option == "--rate") {
       rate = std::atof(value.c_str());
       if (!(rate >= 1.0 && rate <= 1000.0)) return usage("--rate is in [1, 1000]");
@@ -125,18 +133,35 @@ int main(int argc, char** argv) {
   long long poses = 0;
   std::vector<Eigen::Vector3d> world, clip_start_pose;
   std::string visited;
+  // Variations: the clip the current state plays, how often each state was entered (sequence
+  // order), and the generator of random states.
+  int playing = 0;
+  std::vector<std::size_t> entered(machine.states.size(), 0);
+  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
 
   const auto enter = [&](int s, const std::string& why) {
     state = s;
     clip_start = step;
     clip_time = 0.0;
-    const sample::Clip& clip =
-        glb.clips()[static_cast<std::size_t>(machine.state_clip[static_cast<std::size_t>(s)])];
-    std::printf("t=%7.3f s  play '%s' (clip '%s', %.3f s, effort: %s) [%s]\n", t,
-                machine.states[static_cast<std::size_t>(s)].c_str(), clip.name.c_str(),
+    const std::vector<int>& variations = machine.state_variations[static_cast<std::size_t>(s)];
+    const std::size_t n = variations.size();
+    std::size_t pick = entered[static_cast<std::size_t>(s)]++ % n;
+    if (machine.state_random[static_cast<std::size_t>(s)]) {
+      pick = std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    }
+    playing = variations[pick];
+    const sample::Clip& clip = glb.clips()[static_cast<std::size_t>(playing)];
+    std::string variation;
+    if (n > 1) {
+      variation = " variation " + std::to_string(pick + 1) + "/" + std::to_string(n) +
+                  (machine.state_random[static_cast<std::size_t>(s)] ? " (random)" : " (sequence)");
+    }
+    std::printf("t=%7.3f s  play '%s'%s (clip '%s', %.3f s, effort: %s) [%s]\n", t,
+                machine.states[static_cast<std::size_t>(s)].c_str(), variation.c_str(), clip.name.c_str(),
                 clip.duration_s, clip.effort.empty() ? "none" : clip.effort.c_str(), why.c_str());
     visited += (visited.empty() ? "" : " -> ") + machine.states[static_cast<std::size_t>(s)];
-    glb.sample(machine.state_clip[static_cast<std::size_t>(s)], 0.0, clip_start_pose);
+    if (n > 1) visited += "[" + clip.name + "]";
+    glb.sample(playing, 0.0, clip_start_pose);
     print_pose(glb, clip_start_pose, clip_start_pose, "start", 0.0);
   };
   // The first transition leaving the current state whose condition is (kind, value), or -1.
@@ -151,7 +176,6 @@ int main(int argc, char** argv) {
 
   enter(state, "initial");
   while (step < last_step) {
-    const int clip = machine.state_clip[static_cast<std::size_t>(state)];
     // Inputs due by now: each may trigger a transition out of the current state.
     for (; next_input < inputs.size() && inputs[next_input].time_s <= t + 1e-9; ++next_input) {
       const Input& in = inputs[next_input];
@@ -162,11 +186,10 @@ int main(int argc, char** argv) {
                     machine.states[static_cast<std::size_t>(state)].c_str());
         continue;
       }
-      glb.sample(clip, clip_time, world);
+      glb.sample(playing, clip_time, world);
       print_pose(glb, world, clip_start_pose, "leave", clip_time);
       enter(to, in.kind + " '" + in.value + "'");
     }
-    const int playing = machine.state_clip[static_cast<std::size_t>(state)];
     glb.sample(playing,
                std::min(clip_time, glb.clips()[static_cast<std::size_t>(playing)].duration_s),
                world);
