@@ -306,19 +306,7 @@ bool EditorApp::export_glb(const std::string& path) {
   const LoadedTake* take = doc_.take();
   if (take == nullptr) return false;
   try {
-    std::vector<ExportClip> clips;
-    for (const AcceptedClip& c : doc_.clips()) {
-      ExportClip e;
-      e.name = c.name;
-      e.start_frame = take->native_frame(c.start_frame30) + 1;
-      e.end_frame = take->native_frame(c.end_frame30) + 1;
-      e.segment_id = c.id;
-      e.limb = c.limb;
-      e.confidence = c.confidence;
-      e.has_effort = c.has_effort;
-      e.effort = c.effort;
-      clips.push_back(e);
-    }
+    const std::vector<ExportClip> clips = doc_.export_clips();
     write_glb(path, take->take, clips, doc_.state_machine());
     ui_.status = "Exported " + std::to_string(clips.size()) + " clips to " + fs::path(path).filename().string();
     last_error_.clear();

@@ -1,6 +1,6 @@
 // EditorDocument: the take, method parameters, proposals, edits and undo/redo
 // (editor_document.h). Project files and autosave: editor_document_project.cpp; proposals:
-// editor_document_proposals.cpp.
+// editor_document_proposals.cpp; motion types: editor_document_types.cpp.
 #include "labanseg/authoring/document/editor_document.h"
 
 #include <algorithm>
@@ -8,6 +8,8 @@
 
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/take_roles.h"
+#include "labanseg/authoring/segmentation/behaviours.h"
+#include "trimmed.h"
 
 namespace labanseg {
 
@@ -35,6 +37,7 @@ std::shared_ptr<const LoadedTake> load_take_for_editor(const std::string& path,
   require_roles(t->take, t->roles, options.roles_path);
   t->tracks = make_body_tracks(t->take, t->roles);
   t->world = forward_kinematics(t->take);
+  t->behaviours = find_behaviours(t->tracks);  // once per take: the editor's behaviours row
   return t;
 }
 
@@ -154,7 +157,14 @@ int EditorDocument::accept_proposal(const std::string& method, const std::string
   const Segment* s = find_proposal(method, limb, index);
   if (s == nullptr) return 0;
   const Segment seg = *s;
+  int type = accepted_type_of(method, limb, seg);
   begin_edit("Accept clip");
+  if (type < 0 && seg.type >= 0) type = edits_.next_type_id++;
+  return add_accepted(method, limb, seg, type);
+}
+
+int EditorDocument::add_accepted(const std::string& method, const std::string& limb, const Segment& seg,
+                                 int type) {
   AcceptedClip c;
   c.id = edits_.next_clip_id++;
   c.name = unique_clip_name("clip_" + std::to_string(c.id), c.id);
@@ -165,6 +175,7 @@ int EditorDocument::accept_proposal(const std::string& method, const std::string
   c.confidence = seg.confidence;
   c.has_effort = seg.has_effort;
   c.effort = seg.effort;
+  c.type = type;
   const RejectedProposal key{method, limb, seg.start_frame30, seg.end_frame30};
   edits_.rejected.erase(std::remove(edits_.rejected.begin(), edits_.rejected.end(), key),
                         edits_.rejected.end());
@@ -211,15 +222,6 @@ bool EditorDocument::unreject_proposal(const std::string& method, const std::str
   return true;
 }
 
-namespace {
-std::string trimmed(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
-}  // namespace
-
 bool EditorDocument::rename_clip(int id, const std::string& name) {
   const int i = clip_index(id);
   const std::string n = trimmed(name);
@@ -227,6 +229,7 @@ bool EditorDocument::rename_clip(int id, const std::string& name) {
   if (unique_clip_name(n, id) != n) return false;
   begin_edit("Rename clip");
   edits_.clips[static_cast<std::size_t>(i)].name = n;
+  edits_.clips[static_cast<std::size_t>(i)].own_name = true;
   return true;
 }
 
@@ -328,6 +331,7 @@ int EditorDocument::suggest_transitions() {
 }
 
 StateMachine EditorDocument::state_machine() const {
+  // Per clip first (state i plays clip i), grouped by type afterwards when asked.
   StateMachine m;
   for (std::size_t i = 0; i < edits_.clips.size(); ++i) {
     m.states.push_back(StateMachineState{edits_.clips[i].name, static_cast<int>(i)});
@@ -338,7 +342,16 @@ StateMachine EditorDocument::state_machine() const {
   }
   const int entry = clip_index(edits_.state_machine.entry_clip);
   m.initial = entry >= 0 ? entry : 0;
-  return m;
+  if (!edits_.state_machine.states_by_type) return m;
+  std::vector<int> types;
+  std::map<int, std::string> names;
+  std::map<int, VariationOrder> orders;
+  for (const AcceptedClip& c : edits_.clips) types.push_back(c.type);
+  for (const auto& [id, t] : edits_.types) {
+    if (!t.name.empty()) names[id] = t.name;
+    orders[id] = t.order;
+  }
+  return group_states_by_type(m, types, names, orders);
 }
 
 const AcceptedClip* EditorDocument::clip(int id) const {

@@ -6,17 +6,23 @@
 //             "native_fps": 120, "native_frames": 4579},
 //    "current_method": "velocity", "method_params": {"velocity": {"min_speed": 0.3}},
 //    "proposals": [{"method": "velocity", "params": {...}, "compute_ms": 3.1,
-//                   "rows": [{"limb": "right_arm", "segments": [{"start_frame30": 12, ...}]}]}],
+//                   "rows": [{"limb": "right_arm", "segments": [{"start_frame30": 12, ...,
+//                             "type": 0, "type_similarity": 0.8 (both absent when untyped)}]}]}],
 //    "clips": [{"id": 1, "name": "punch", "start_frame30": 12, "end_frame30": 60, "start_s": 0.4,
 //               "end_s": 2.0, "start_native": 48, "end_native": 240, "limb": "both",
-//               "method": "velocity", "confidence": 0.5, "effort": null | [12 floats]}],
+//               "method": "velocity", "confidence": 0.5, "effort": null | [12 floats],
+//               "type": 0 (-1 = none), "own_name": true}],
+//    "types": [{"id": 0, "name": "kick", "order": "sequence" | "random"}], "next_type_id": 1,
 //    "rejected": [{"method": ..., "limb": ..., "start_frame30": ..., "end_frame30": ...}],
 //    "state_machine": {"entry_clip": 1, "transitions": [{"from": 1, "to": 2,
-//                      "condition": "on_end" | "effort" | "event", "value": "", "suggested": true}]},
+//                      "condition": "on_end" | "effort" | "event", "value": "", "suggested": true}],
+//                      "states_by_type": false},
 //    "next_clip_id": 2, "view": {...}   (UI state, stored unread: EditorDocument::view_json)
 //    "autosave_of": "/abs/project.lsproj"}        (autosave files only; "" when untitled)
 //
-// Heatmaps are not stored: the editor recomputes them for the current method after opening.
+// Heatmaps and behaviours are not stored: they are recomputed after opening. The motion-type
+// fields ("type", "own_name", "types", "next_type_id", "states_by_type") are optional: projects
+// written before them open with no types (and a clip's own name is any but "clip_<id>").
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -53,9 +59,14 @@ json effort_json(bool has, const std::array<float, 12>& e) {
 }
 
 json segment_json(const Segment& s) {
-  return json{{"start_frame30", s.start_frame30}, {"end_frame30", s.end_frame30},
-              {"limb", s.limb},                   {"confidence", s.confidence},
-              {"effort", effort_json(s.has_effort, s.effort)}};
+  json j{{"start_frame30", s.start_frame30}, {"end_frame30", s.end_frame30},
+         {"limb", s.limb},                   {"confidence", s.confidence},
+         {"effort", effort_json(s.has_effort, s.effort)}};
+  if (s.type >= 0) {
+    j["type"] = s.type;
+    j["type_similarity"] = s.type_similarity;
+  }
+  return j;
 }
 
 // Field access with errors that name the file and the field.
@@ -92,6 +103,10 @@ class Reader {
     const long long x = v.get<long long>();
     if (x < -1000000000LL || x > 1000000000LL) fail(where + "." + key, "integer out of range");
     return static_cast<int>(x);
+  }
+  // An optional integer: `fallback` when absent, an error when present but not an integer.
+  int integer_or(const json& j, const char* key, const std::string& where, int fallback) const {
+    return j.contains(key) ? integer(j, key, where) : fallback;
   }
   bool boolean_or(const json& j, const char* key, bool fallback) const {
     const auto it = j.find(key);
@@ -130,6 +145,8 @@ class Reader {
     s.limb = str_or(j, "limb", kRowMerged);
     s.confidence = num(j, "confidence", where);
     s.has_effort = effort(j, where, s.effort);
+    s.type = integer_or(j, "type", where, -1);
+    if (s.type >= 0) s.type_similarity = num(j, "type_similarity", where);
     return s;
   }
 
@@ -229,7 +246,9 @@ std::string EditorDocument::to_project_json(const std::string& project_path) con
             {"limb", c.limb},
             {"method", c.method},
             {"confidence", c.confidence},
-            {"effort", effort_json(c.has_effort, c.effort)}};
+            {"effort", effort_json(c.has_effort, c.effort)},
+            {"type", c.type},
+            {"own_name", c.own_name}};
     if (take_ != nullptr) {
       cj["start_s"] = take_->tracks.time_s(c.start_frame30);
       cj["end_s"] = take_->tracks.time_s(c.end_frame30);
@@ -256,8 +275,15 @@ std::string EditorDocument::to_project_json(const std::string& project_path) con
                                {"suggested", t.suggested}});
   }
   j["state_machine"] = json{{"entry_clip", edits_.state_machine.entry_clip},
-                            {"transitions", transitions}};
+                            {"transitions", transitions},
+                            {"states_by_type", edits_.state_machine.states_by_type}};
+  json types = json::array();
+  for (const auto& [id, t] : edits_.types) {
+    types.push_back(json{{"id", id}, {"name", t.name}, {"order", variation_order_name(t.order)}});
+  }
+  j["types"] = types;
   j["next_clip_id"] = edits_.next_clip_id;
+  j["next_type_id"] = edits_.next_type_id;
   json view = json::object();
   if (!view_json_.empty()) {
     view = json::parse(view_json_, nullptr, false);
@@ -376,6 +402,8 @@ EditorDocument EditorDocument::from_project_json(const std::string& text, const 
     c.method = r.str_or(clips[i], "method", "manual");
     c.confidence = r.num(clips[i], "confidence", where);
     c.has_effort = r.effort(clips[i], where, c.effort);
+    c.type = r.integer_or(clips[i], "type", where, -1);
+    c.own_name = r.boolean_or(clips[i], "own_name", c.name != "clip_" + std::to_string(c.id));
     doc.edits_.clips.push_back(c);
   }
   doc.sort_clips();
@@ -406,9 +434,26 @@ EditorDocument EditorDocument::from_project_json(const std::string& text, const 
     t.suggested = r.boolean_or(transitions[i], "suggested", false);
     doc.edits_.state_machine.transitions.push_back(t);
   }
+  doc.edits_.state_machine.states_by_type = r.boolean_or(sm, "states_by_type", false);
+  if (j.contains("types")) {
+    const json& types = r.array(j, "types", "top level");
+    for (std::size_t i = 0; i < types.size(); ++i) {
+      const std::string where = "types[" + std::to_string(i) + "]";
+      DocumentType t;
+      const int id = r.integer(types[i], "id", where);
+      t.name = r.str(types[i], "name", where);
+      const std::string order = r.str(types[i], "order", where);
+      if (!variation_order_from_name(order, t.order)) {
+        r.fail(where + ".order", "expected sequence or random, got '" + order + "'");
+      }
+      doc.edits_.types[id] = t;
+    }
+  }
   doc.edits_.next_clip_id = r.integer(j, "next_clip_id", "top level");
+  doc.edits_.next_type_id = r.integer_or(j, "next_type_id", "top level", 0);
   for (const AcceptedClip& c : doc.edits_.clips) {
     if (c.id >= doc.edits_.next_clip_id) doc.edits_.next_clip_id = c.id + 1;
+    if (c.type >= doc.edits_.next_type_id) doc.edits_.next_type_id = c.type + 1;
   }
   if (const auto v = j.find("view"); v != j.end() && v->is_object()) doc.view_json_ = v->dump();
   doc.project_path_ = recovering ? recorded_project : absolute_path(path);

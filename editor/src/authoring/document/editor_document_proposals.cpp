@@ -1,5 +1,5 @@
 // compute_proposals (editor_document.h): a method's proposals per arm and merged, plus the
-// LMA heatmaps. Runs on the editor's worker thread; touches nothing but its arguments.
+// LMA heatmaps, and each row's motion types. Runs on the editor's worker thread; touches nothing but its arguments.
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -10,6 +10,7 @@
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/segmentation/limb_signals.h"
 #include "labanseg/authoring/segmentation/lma_segmenter.h"
+#include "labanseg/authoring/segmentation/motion_types.h"
 #include "labanseg/authoring/segmentation/segment_merge.h"
 #include "labanseg/authoring/segmentation/track_gaps.h"
 
@@ -167,7 +168,11 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
     out.rows.push_back(ProposalRow{kRowMerged, m->segment(input, out.params)});
   }
   // As `labanseg segment`: no proposal across a long gap.
-  for (ProposalRow& row : out.rows) drop_segments_in_gaps(row.segments, gaps);
+  // Then each row's motion types, over the row (as `labanseg segment` types its segments).
+  for (ProposalRow& row : out.rows) {
+    drop_segments_in_gaps(row.segments, gaps);
+    assign_motion_types(take.tracks, row.segments);
+  }
   if (progress) progress(1.f, "done");
   out.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -2,11 +2,14 @@
 // open take, the proposals of each segmentation method per limb, the clips the animator
 // accepted (named, with adjusted bounds), the animation state machine wired from them, and
 // undo/redo over every edit. Project files (JSON, atomic) and autosave/recovery live here too.
+// Motion types (motion_types.h) group proposals and clips ("these eight clips are the same
+// kick"); behaviours (behaviours.h) are the take's stretches of one activity.
 // No ImGui, no GL: the labanseg-editor panels only draw this model and call its edit methods.
 //
-// [SECTION] Take            LoadedTake, load_take_for_editor
+// [SECTION] Take            LoadedTake (with its behaviours), load_take_for_editor
 // [SECTION] Proposals       ProposalRow, LimbHeatmap, ProposalSet, compute_proposals
-// [SECTION] Edits           AcceptedClip, RejectedProposal, DocumentStateMachine, DocumentEdits
+// [SECTION] Edits           AcceptedClip, RejectedProposal, DocumentType, DocumentStateMachine,
+//                           DocumentEdits
 // [SECTION] Document        EditorDocument (edits with undo/redo, project save/load, autosave)
 //
 // Frames: every segment and clip bound in the document is in 30 Hz classifier frames
@@ -26,10 +29,12 @@
 #include <string>
 #include <vector>
 
+#include "labanseg/authoring/export/gltf_writer.h"
 #include "labanseg/authoring/export/state_machine.h"
 #include "labanseg/authoring/io/body_tracks.h"
 #include "labanseg/authoring/io/take.h"
 #include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/segmentation/behaviours.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "labanseg/runtime/effort_model.h"
 #include "labanseg/runtime/joint_roles.h"
@@ -50,6 +55,9 @@ struct LoadedTake {
   RoleMap roles;
   BodyTracks tracks;  // 30 Hz
   WorldTracks world;  // native frames, metres, Y up
+  // The take's behaviours (find_behaviours on `tracks`, 30 Hz frames), computed once when the
+  // take is loaded (~30 ms for a 38 s take); one covering the take when it holds one activity.
+  BehaviourSegmentation behaviours;
 
   double native_fps() const { return take.fps; }
   int native_frame_count() const { return take.frame_count; }
@@ -61,7 +69,7 @@ struct LoadedTake {
   int frame30_at(double seconds) const;
 };
 
-// Loads a take, detects its roles, builds its tracks and forward kinematics. Throws InputError
+// Loads a take, detects its roles, builds its tracks, forward kinematics and behaviours. Throws InputError
 // ("PATH:LINE: ..." from the loader, or the missing roles) on anything it cannot use. Never
 // writes to the take file.
 std::shared_ptr<const LoadedTake> load_take_for_editor(const std::string& path,
@@ -77,7 +85,9 @@ constexpr const char* kRowMerged = "both";
 
 struct ProposalRow {
   std::string limb;               // kRowRightArm, kRowLeftArm or kRowMerged
-  std::vector<Segment> segments;  // 30 Hz frames, ordered by start
+  // 30 Hz frames, ordered by start; Segment::type groups the row's segments into motion types
+  // (assign_motion_types over the row: the types of one row are not those of another).
+  std::vector<Segment> segments;
 };
 
 // What the heatmap panel draws for one limb of an LMA method (a copy of the parts of
@@ -111,7 +121,8 @@ using ProgressFn = std::function<void(float fraction, const char* stage)>;
 
 // Runs `method` with `params` (overrides of its defaults) on each arm, then merges the arms
 // as the method does, and for LMA methods keeps each arm's heatmap. `model` may be null for
-// methods that do not need one. Returns an empty set with `method` filled when `cancel`
+// methods that do not need one. Each row's segments get their motion types
+// (assign_motion_types). Returns an empty set with `method` filled when `cancel`
 // becomes true (checked between stages). Throws InputError for an unknown method, a bad
 // parameter, or a method's own refusal (e.g. an LMA method without a model).
 ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
@@ -146,6 +157,15 @@ struct AcceptedClip {
   double confidence = 0.0;
   bool has_effort = false;
   std::array<float, 12> effort{};  // as proposed (factor-major; see segmentation.h)
+  // The document's motion type (DocumentEdits::types), -1 = none. A clip keeps the type it was
+  // accepted with: proposals are typed over their whole row (the take's context), which a
+  // handful of clips cannot give, and re-typing clips would move them under the animator's
+  // names and states. The type of an accepted proposal is the one of a clip already accepted
+  // from a proposal of the same row and row type (same method, limb and bounds), else new.
+  int type = -1;
+  // The animator named it (rename_clip); false for "clip_<id>" and for names given by its
+  // type (name_type renames only these).
+  bool own_name = false;
 };
 
 // A proposal the animator rejected; matched by method, row and bounds so a re-segmentation
@@ -158,6 +178,14 @@ struct RejectedProposal {
     return method == o.method && limb == o.limb && start_frame30 == o.start_frame30 &&
            end_frame30 == o.end_frame30;
   }
+};
+
+// A motion type of the document: what the animator called it and how its state plays its
+// variations.
+struct DocumentType {
+  std::string name;  // empty = unnamed ("type_<id>" in the state machine)
+  VariationOrder order = VariationOrder::kSequence;
+  bool operator==(const DocumentType& o) const { return name == o.name && order == o.order; }
 };
 
 // A transition of the document's state machine. States are the accepted clips, referred to
@@ -176,11 +204,13 @@ struct DocumentTransition {
 };
 
 // The animation state machine of the document: one state per accepted clip (named after the
-// clip), transitions between clips, and the entry state. EditorDocument::state_machine()
-// turns it into the export's StateMachine.
+// clip), or one per motion type whose clips are its variations (states_by_type); transitions
+// between clips, and the entry state. EditorDocument::state_machine() turns it into the
+// export's StateMachine.
 struct DocumentStateMachine {
   int entry_clip = 0;  // AcceptedClip::id; 0 = the first clip in take order
   std::vector<DocumentTransition> transitions;
+  bool states_by_type = false;  // group_states_by_type over the clips' types
 };
 
 // Parses condition_kind_name() ("on_end", "effort", "event"); false for anything else.
@@ -191,7 +221,9 @@ struct DocumentEdits {
   std::vector<AcceptedClip> clips;  // ordered by start, then id
   std::vector<RejectedProposal> rejected;
   DocumentStateMachine state_machine;
+  std::map<int, DocumentType> types;  // by type id; a type without an entry is unnamed, in sequence
   int next_clip_id = 1;
+  int next_type_id = 0;  // type ids are >= 0, never reused
 };
 
 // [SECTION] Document -----------------------------------------------------------------------
@@ -225,6 +257,14 @@ class EditorDocument {
   const ProposalSet* proposals(const std::string& method) const;
   const std::map<std::string, ProposalSet>& all_proposals() const { return proposals_; }
   bool is_rejected(const std::string& method, const std::string& limb, const Segment& s) const;
+  // Indices in (method, limb) of the proposals "accept all of this type" takes for proposal
+  // `index`: those of its motion type, in take order, neither rejected nor overlapping (by
+  // more than a boundary frame, as the export allows) an accepted clip or one taken before.
+  // Empty when the proposal does not exist or has no type.
+  std::vector<int> proposals_of_type(const std::string& method, const std::string& limb, int index) const;
+
+  // -- behaviours of the open take (LoadedTake::behaviours); null without a take ----------
+  const BehaviourSegmentation* behaviours() const { return take_ ? &take_->behaviours : nullptr; }
 
   // -- edits (each is one undo step; return false when nothing changed) --------------------
   // Accepts proposal `index` of (method, limb) as a new clip; returns its id, 0 when the
@@ -232,10 +272,23 @@ class EditorDocument {
   int accept_proposal(const std::string& method, const std::string& limb, int index);
   // Adds a clip on [start, end] (30 Hz, clamped to the take, at least 2 frames); returns its id.
   int add_clip(int start_frame30, int end_frame30, const std::string& name = "");
+  // Accepts proposals_of_type(method, limb, index) as clips of one document type, in one undo
+  // step; returns how many it accepted (0: nothing changed).
+  int accept_all_of_type(const std::string& method, const std::string& limb, int index);
   bool reject_proposal(const std::string& method, const std::string& limb, int index);
   bool unreject_proposal(const std::string& method, const std::string& limb, int index);
-  // Names are trimmed; an empty name or one already used by another clip is refused.
+  // Names are trimmed; an empty name or one already used by another clip is refused. The clip
+  // then has a name of its own (AcceptedClip::own_name).
   bool rename_clip(int id, const std::string& name);
+  // Names motion type `type` (trimmed, non-empty) and gives that name to its clips that have
+  // no name of their own, in take order, made unique as add_clip does ("kick", "kick_2"...).
+  // The editor offers it after the animator renames a clip of a type. Refused (false) for an
+  // empty name or a type no clip has.
+  bool name_type(int type, const std::string& name);
+  // How the state of `type` picks its variation (states_by_type). False for a type no clip has.
+  bool set_type_order(int type, VariationOrder order);
+  // One state per motion type (true) or per clip (false).
+  bool set_states_by_type(bool by_type);
   // Clamped to the take; refuses end < start + 1.
   bool set_clip_bounds(int id, int start_frame30, int end_frame30);
   // Also removes its transitions.
@@ -251,8 +304,19 @@ class EditorDocument {
 
   // The export's state machine: one state per clip in take order (state i plays clip i, named
   // after it), the document's transitions mapped from clip ids to state indices, the entry
-  // clip as the initial state (the first clip when none is set).
+  // clip as the initial state (the first clip when none is set). With states_by_type, then
+  // group_states_by_type: one state per type, named after it (type_name), its clips its
+  // variations in take order, in the type's order.
   StateMachine state_machine() const;
+  // The clips as the export writes them (native frames, 1-based; id as segment id; type and
+  // variation), in take order: state_machine()'s clip indices.
+  std::vector<ExportClip> export_clips() const;
+
+  // -- motion types ------------------------------------------------------------------------
+  // The type's name, or "type_<type>" when it has none (as its state is named).
+  std::string type_name(int type) const;
+  const DocumentType* type(int type) const;  // null when it has no name or order set
+  int type_clip_count(int type) const;
 
   const DocumentEdits& edits() const { return edits_; }
   const std::vector<AcceptedClip>& clips() const { return edits_.clips; }
@@ -320,6 +384,11 @@ class EditorDocument {
   void sort_clips();
   std::string unique_clip_name(const std::string& base, int except_id) const;
   const Segment* find_proposal(const std::string& method, const std::string& limb, int index) const;
+  // The document type of proposal `s` of (method, limb): a clip's (see AcceptedClip::type), or
+  // -1 when no clip has it (or `s` has no type).
+  int accepted_type_of(const std::string& method, const std::string& limb, const Segment& s) const;
+  // Inside an edit: adds a clip for proposal `s` of type `type` (a document type or -1).
+  int add_accepted(const std::string& method, const std::string& limb, const Segment& s, int type);
   static EditorDocument from_project_json(const std::string& text, const std::string& path,
                                           bool recovering);
 
