@@ -19,18 +19,13 @@
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/io/truth_csv.h"
 #include "labanseg/authoring/segmentation/lma_segmenter.h"
+#include "editor_take_fixture.h"
 #include "test_data.h"
 
 using namespace labanseg;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::shared_ptr<const LoadedTake> sample_take() {
-  static const std::shared_ptr<const LoadedTake> take =
-      load_take_for_editor(test::source_path("assets/takes/sample.bvh"));
-  return take;
-}
 
 std::string file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -46,7 +41,7 @@ void write_text(const std::string& path, const std::string& text) {
 // A document on the sample take with velocity proposals.
 EditorDocument velocity_document() {
   EditorDocument doc;
-  doc.reset(sample_take());
+  doc.reset(test::sample_editor_take());
   doc.set_current_method("velocity");
   ProposalSet set = compute_proposals(*doc.take(), nullptr, "velocity", {});
   set.generation = doc.params_generation();
@@ -67,11 +62,11 @@ bool same_segments(const std::vector<Segment>& a, const std::vector<Segment>& b)
 // The sample's first n frames.
 std::shared_ptr<const LoadedTake> shortened_sample(int n) {
   auto shortened = std::make_shared<LoadedTake>();
-  shortened->path = sample_take()->path;
-  shortened->take = sample_take()->take;
+  shortened->path = test::sample_editor_take()->path;
+  shortened->take = test::sample_editor_take()->take;
   shortened->take.frame_count = n;
   shortened->take.local.resize(static_cast<std::size_t>(n) * shortened->take.skeleton.joints.size());
-  shortened->roles = sample_take()->roles;
+  shortened->roles = test::sample_editor_take()->roles;
   shortened->tracks = make_body_tracks(shortened->take, shortened->roles);
   shortened->world = forward_kinematics(shortened->take);
   return shortened;
@@ -85,7 +80,7 @@ struct AutosaveDir {
 }  // namespace
 
 TEST_CASE("editor document: proposals per arm, merged row = the method's own output") {
-  const auto take = sample_take();
+  const auto take = test::sample_editor_take();
   CHECK(take->native_fps() == doctest::Approx(30.0));
   CHECK(take->native_frame_count() == 1549);
   CHECK(take->frame30_count() == 1549);
@@ -199,7 +194,7 @@ TEST_CASE("editor document: warm_proposals analyses the thresholds around the sl
 }
 
 TEST_CASE("editor document: compute_proposals refuses clearly and can be cancelled") {
-  const auto take = sample_take();
+  const auto take = test::sample_editor_take();
   CHECK_THROWS_WITH_AS(compute_proposals(*take, nullptr, "nope", {}), doctest::Contains("unknown method 'nope'"),
                        InputError);
   CHECK_THROWS_WITH_AS(compute_proposals(*take, nullptr, "lma-paper", {}), doctest::Contains("Effort model"),

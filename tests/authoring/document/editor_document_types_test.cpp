@@ -12,18 +12,13 @@
 #include <doctest/doctest.h>
 
 #include "labanseg/authoring/document/editor_document.h"
+#include "editor_take_fixture.h"
 #include "test_data.h"
 
 using namespace labanseg;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::shared_ptr<const LoadedTake> sample_take() {
-  static const std::shared_ptr<const LoadedTake> take =
-      load_take_for_editor(test::source_path("assets/takes/sample.bvh"));
-  return take;
-}
 
 Segment typed(int start30, int end30, int type) {
   Segment s;
@@ -42,7 +37,7 @@ Segment typed(int start30, int end30, int type) {
 //   5: [300, 340] type 1   6: [400, 440] untyped  7: [500, 540] type 0
 EditorDocument typed_document() {
   EditorDocument doc;
-  doc.reset(sample_take());
+  doc.reset(test::sample_editor_take());
   ProposalSet set;
   set.method = "velocity";
   set.rows.push_back(ProposalRow{kRowMerged,
@@ -63,7 +58,7 @@ std::vector<int> starts(const EditorDocument& doc) {
 
 TEST_CASE("editor document types: every proposal row is typed; the take's behaviours tile it") {
   EditorDocument doc;
-  doc.reset(sample_take());
+  doc.reset(test::sample_editor_take());
   const ProposalSet set = compute_proposals(*doc.take(), nullptr, "velocity", {});
   for (const ProposalRow& row : set.rows) {
     REQUIRE_FALSE(row.segments.empty());
@@ -73,6 +68,17 @@ TEST_CASE("editor document types: every proposal row is typed; the take's behavi
       CHECK(s.type_similarity <= 1.0);
     }
   }
+  // The rows are typed together: a span proposed by an arm's row and by the merged row has one
+  // type (one colour on the timeline).
+  int shared = 0;
+  for (const Segment& arm : set.row(kRowRightArm)->segments) {
+    for (const Segment& both : set.row(kRowMerged)->segments) {
+      if (arm.start_frame30 != both.start_frame30 || arm.end_frame30 != both.end_frame30) continue;
+      CHECK(arm.type == both.type);
+      ++shared;
+    }
+  }
+  CHECK(shared > 0);
   // Computed once with the take: consecutive, from the first frame to the last.
   const BehaviourSegmentation* b = doc.behaviours();
   REQUIRE(b != nullptr);
@@ -98,7 +104,7 @@ TEST_CASE("editor document types: accept all of this type, one undo step") {
   CHECK(doc.undo_label() == "Accept all of type");
   CHECK(starts(doc) == std::vector<int>{0, 100, 500});
   const int kick = doc.clips()[0].type;
-  CHECK(kick >= 0);
+  CHECK(kick == 0);  // the proposals' type number while it is free: a clip keeps its colour
   for (const AcceptedClip& c : doc.clips()) CHECK(c.type == kick);
   CHECK(doc.type_clip_count(kick) == 3);
   // Nothing is left to take: a second time does nothing.
@@ -111,8 +117,7 @@ TEST_CASE("editor document types: accept all of this type, one undo step") {
   const int other = doc.accept_proposal("velocity", kRowMerged, 1);
   const int plain = doc.accept_proposal("velocity", kRowMerged, 6);
   CHECK(doc.clip(overlap)->type == kick);
-  CHECK(doc.clip(other)->type >= 0);
-  CHECK(doc.clip(other)->type != kick);
+  CHECK(doc.clip(other)->type == 1);
   CHECK(doc.clip(plain)->type == -1);
 
   // Undo takes the whole group back at once; redo brings it again.

@@ -157,9 +157,9 @@ int EditorDocument::accept_proposal(const std::string& method, const std::string
   const Segment* s = find_proposal(method, limb, index);
   if (s == nullptr) return 0;
   const Segment seg = *s;
-  int type = accepted_type_of(method, limb, seg);
+  int type = accepted_type_of(method, seg);
   begin_edit("Accept clip");
-  if (type < 0 && seg.type >= 0) type = edits_.next_type_id++;
+  if (type < 0 && seg.type >= 0) type = claim_type_id(seg.type);
   return add_accepted(method, limb, seg, type);
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <map>
 #include <thread>
 #include <sstream>
 
@@ -46,6 +47,28 @@ SegmentationInput editor_input(const LoadedTake& take, const EffortModel* model)
   input.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   input.repeated = true;  // the animator moves a slider: lma keeps the take's range features
   return input;
+}
+
+// Motion types over every row at once (assign_motion_types on the distinct spans of all rows):
+// the same motion proposed by an arm's row and by the merged row gets one type, so one colour
+// on the timeline. Each span is typed once: the merged row repeats the arms' segments, and
+// identical twins would each make a tight cluster of two, which the clustering's cut prefers.
+void type_rows(const BodyTracks& tracks, std::vector<ProposalRow>& rows) {
+  std::map<std::pair<int, int>, std::size_t> index;  // (start, end) in 30 Hz frames -> distinct span
+  std::vector<Segment> distinct;
+  for (const ProposalRow& row : rows) {
+    for (const Segment& s : row.segments) {
+      if (index.emplace(std::make_pair(s.start_frame30, s.end_frame30), distinct.size()).second) distinct.push_back(s);
+    }
+  }
+  assign_motion_types(tracks, distinct);
+  for (ProposalRow& row : rows) {
+    for (Segment& s : row.segments) {
+      const Segment& typed = distinct[index.at({s.start_frame30, s.end_frame30})];
+      s.type = typed.type;
+      s.type_similarity = typed.type_similarity;
+    }
+  }
 }
 
 }  // namespace
@@ -168,11 +191,8 @@ ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
     out.rows.push_back(ProposalRow{kRowMerged, m->segment(input, out.params)});
   }
   // As `labanseg segment`: no proposal across a long gap.
-  // Then each row's motion types, over the row (as `labanseg segment` types its segments).
-  for (ProposalRow& row : out.rows) {
-    drop_segments_in_gaps(row.segments, gaps);
-    assign_motion_types(take.tracks, row.segments);
-  }
+  for (ProposalRow& row : out.rows) drop_segments_in_gaps(row.segments, gaps);
+  type_rows(take.tracks, out.rows);
   if (progress) progress(1.f, "done");
   out.compute_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

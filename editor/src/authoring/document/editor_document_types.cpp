@@ -16,21 +16,28 @@ bool overlaps(int a0, int a1, int b0, int b1) { return a0 < b1 && b0 < a1; }
 
 }  // namespace
 
-int EditorDocument::accepted_type_of(const std::string& method, const std::string& limb, const Segment& s) const {
-  if (s.type < 0) return -1;
+int EditorDocument::accepted_type_of(const std::string& method, const Segment& s) const {
   const ProposalSet* set = proposals(method);
-  const ProposalRow* row = set ? set->row(limb) : nullptr;
-  if (row == nullptr) return -1;
-  for (const Segment& other : row->segments) {
-    if (other.type != s.type) continue;
-    for (const AcceptedClip& c : edits_.clips) {
-      if (c.type >= 0 && c.method == method && c.limb == limb && c.start_frame30 == other.start_frame30 &&
-          c.end_frame30 == other.end_frame30) {
-        return c.type;
+  if (s.type < 0 || set == nullptr) return -1;
+  for (const ProposalRow& row : set->rows) {
+    for (const Segment& other : row.segments) {
+      if (other.type != s.type) continue;
+      for (const AcceptedClip& c : edits_.clips) {
+        if (c.type >= 0 && c.method == method && c.limb == row.limb && c.start_frame30 == other.start_frame30 &&
+            c.end_frame30 == other.end_frame30) {
+          return c.type;
+        }
       }
     }
   }
   return -1;
+}
+
+int EditorDocument::claim_type_id(int proposal_type) {
+  const bool free = proposal_type >= 0 && type_clip_count(proposal_type) == 0 && type(proposal_type) == nullptr;
+  const int id = free ? proposal_type : edits_.next_type_id;
+  edits_.next_type_id = std::max(edits_.next_type_id, id + 1);
+  return id;
 }
 
 std::vector<int> EditorDocument::proposals_of_type(const std::string& method, const std::string& limb,
@@ -57,9 +64,9 @@ std::vector<int> EditorDocument::proposals_of_type(const std::string& method, co
 int EditorDocument::accept_all_of_type(const std::string& method, const std::string& limb, int index) {
   const std::vector<int> chosen = proposals_of_type(method, limb, index);
   if (chosen.empty()) return 0;
-  int type = accepted_type_of(method, limb, *find_proposal(method, limb, index));
+  int type = accepted_type_of(method, *find_proposal(method, limb, index));
   begin_edit("Accept all of type");
-  if (type < 0) type = edits_.next_type_id++;
+  if (type < 0) type = claim_type_id(find_proposal(method, limb, index)->type);
   for (int i : chosen) add_accepted(method, limb, *find_proposal(method, limb, i), type);
   return static_cast<int>(chosen.size());
 }

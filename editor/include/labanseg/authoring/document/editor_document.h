@@ -85,8 +85,8 @@ constexpr const char* kRowMerged = "both";
 
 struct ProposalRow {
   std::string limb;               // kRowRightArm, kRowLeftArm or kRowMerged
-  // 30 Hz frames, ordered by start; Segment::type groups the row's segments into motion types
-  // (assign_motion_types over the row: the types of one row are not those of another).
+  // 30 Hz frames, ordered by start; Segment::type is the segment's motion type, shared by the
+  // rows of one ProposalSet (compute_proposals types their segments together).
   std::vector<Segment> segments;
 };
 
@@ -121,8 +121,8 @@ using ProgressFn = std::function<void(float fraction, const char* stage)>;
 
 // Runs `method` with `params` (overrides of its defaults) on each arm, then merges the arms
 // as the method does, and for LMA methods keeps each arm's heatmap. `model` may be null for
-// methods that do not need one. Each row's segments get their motion types
-// (assign_motion_types). Returns an empty set with `method` filled when `cancel`
+// methods that do not need one. The rows' segments get their motion types (assign_motion_types
+// over all rows at once: one motion has one type in every row). Returns an empty set with `method` filled when `cancel`
 // becomes true (checked between stages). Throws InputError for an unknown method, a bad
 // parameter, or a method's own refusal (e.g. an LMA method without a model).
 ProposalSet compute_proposals(const LoadedTake& take, const EffortModel* model,
@@ -161,7 +161,9 @@ struct AcceptedClip {
   // accepted with: proposals are typed over their whole row (the take's context), which a
   // handful of clips cannot give, and re-typing clips would move them under the animator's
   // names and states. The type of an accepted proposal is the one of a clip already accepted
-  // from a proposal of the same row and row type (same method, limb and bounds), else new.
+  // from a proposal of the same method and proposal type (same method, limb and bounds), else
+  // a new one: the proposals' type number when no clip has it and it has no name (a clip keeps
+  // its proposal's colour), else DocumentEdits::next_type_id.
   int type = -1;
   // The animator named it (rename_clip); false for "clip_<id>" and for names given by its
   // type (name_type renames only these).
@@ -223,7 +225,7 @@ struct DocumentEdits {
   DocumentStateMachine state_machine;
   std::map<int, DocumentType> types;  // by type id; a type without an entry is unnamed, in sequence
   int next_clip_id = 1;
-  int next_type_id = 0;  // type ids are >= 0, never reused
+  int next_type_id = 0;  // above every type id used (ids are >= 0)
 };
 
 // [SECTION] Document -----------------------------------------------------------------------
@@ -384,9 +386,12 @@ class EditorDocument {
   void sort_clips();
   std::string unique_clip_name(const std::string& base, int except_id) const;
   const Segment* find_proposal(const std::string& method, const std::string& limb, int index) const;
-  // The document type of proposal `s` of (method, limb): a clip's (see AcceptedClip::type), or
-  // -1 when no clip has it (or `s` has no type).
-  int accepted_type_of(const std::string& method, const std::string& limb, const Segment& s) const;
+  // The document type of proposal `s` of `method`: the type of a clip accepted from a proposal
+  // of the same type in any of the method's rows (AcceptedClip::type), or -1 when no clip has
+  // it (or `s` has no type).
+  int accepted_type_of(const std::string& method, const Segment& s) const;
+  // Inside an edit: the document type for a new type of proposals numbered `proposal_type`.
+  int claim_type_id(int proposal_type);
   // Inside an edit: adds a clip for proposal `s` of type `type` (a document type or -1).
   int add_accepted(const std::string& method, const std::string& limb, const Segment& s, int type);
   static EditorDocument from_project_json(const std::string& text, const std::string& path,
