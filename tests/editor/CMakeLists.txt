@@ -2,7 +2,7 @@
 # ImGui input (ui_driver.h). Registered only when xvfb-run exists (.ci/install-deps installs
 # xvfb); the crash-recovery case runs in its own process (it forks the editor and kills it).
 add_executable(editor_ui_tests editor_ui_test.cpp ui_driver.cpp)
-target_link_libraries(editor_ui_tests PRIVATE labanseg_editor_app labanseg_test_main)
+target_link_libraries(editor_ui_tests PRIVATE labanseg_editor_app labanseg_test_main nlohmann_json::nlohmann_json)
 target_include_directories(editor_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 labanseg_warnings(editor_ui_tests)
 

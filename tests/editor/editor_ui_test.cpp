@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <thread>
 
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 #include <doctest/doctest.h>
 #include <imgui.h>
 
@@ -66,6 +68,83 @@ int png_width(const std::string& path) {
   in.read(reinterpret_cast<char*>(h), 24);
   if (h[1] != 'P' || h[2] != 'N' || h[3] != 'G') return -1;
   return (h[16] << 24) | (h[17] << 16) | (h[18] << 8) | h[19];
+}
+
+// The label of the truth span that overlaps [start30, end30] (30 Hz frames) most; "motion"
+// when none does.
+std::string label_overlapping_most(const std::vector<TruthSpan>& truth, int start30, int end30) {
+  std::string label = "motion";
+  double best = 0.0;
+  for (const TruthSpan& t : truth) {
+    const double a = std::max(t.start_s, start30 / 30.0), b = std::min(t.end_s, end30 / 30.0);
+    if (b - a > best) {
+      best = b - a;
+      label = t.label;
+    }
+  }
+  return label;
+}
+
+// The merged proposal of `method` whose motion type has the most proposals "accept all" takes
+// (at least two), or -1.
+int biggest_type_proposal(const EditorDocument& doc, const std::string& method) {
+  const auto& merged = doc.proposals(method)->row(kRowMerged)->segments;
+  int best = -1;
+  std::size_t most = 1;
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    const std::size_t n = doc.proposals_of_type(method, kRowMerged, static_cast<int>(i)).size();
+    if (n > most) {
+      most = n;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+// A take open with `o`, its first proposals on screen (an LMA method may take minutes).
+struct OpenTake {
+  EditorApp app;
+  test::UiDriver ui;
+  explicit OpenTake(const EditorOptions& o) : app(o), ui(app) {
+    REQUIRE(app.wait_for_jobs(300.0));
+    ui.frames(2);
+  }
+};
+
+// For the docs: selects proposal `anchor` ("seg:..."), whose span is `s`, puts the playhead 45 %
+// into it, frames the character, moves the mouse away and writes the window to `path` (and
+// each panel to PREFIX-<panel>.png when `panel_prefix` is given).
+void shoot_with_selection(EditorApp& app, test::UiDriver& ui, const std::string& anchor, const Segment& s,
+                          const std::string& path, const std::string& panel_prefix = "") {
+  ui.frames(2);
+  ui.click(anchor);
+  app.ui().playhead_s = (s.start_frame30 + 0.45 * (s.end_frame30 - s.start_frame30)) / 30.0;
+  app.ui().frame_character = true;
+  ui.move(-1000.f, -1000.f, 3);
+  app.request_screenshot(path, panel_prefix);
+  ui.frames(1);
+  CHECK(png_width(path) == 1600);
+}
+
+// 86_01 open with velocity's busy defaults, its first proposals on screen.
+struct Velocity86 {
+  EditorApp app;
+  test::UiDriver ui;
+  Velocity86() : app(options_for({take_86()})), ui(app) {
+    busy_baselines(app);
+    REQUIRE(app.wait_for_jobs());
+    ui.frames(2);
+  }
+};
+
+// The JSON chunk of a .glb (the first chunk after the 12-byte header).
+nlohmann::json glb_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(bytes.size() > 20);
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  return nlohmann::json::parse(bytes.substr(20, length));
 }
 
 const Segment& proposal(EditorApp& app, const std::string& limb, int i) {
@@ -267,11 +346,9 @@ TEST_CASE("editor jobs: each job's end is signalled; the idle warm-up waits for 
 TEST_CASE("editor UI: state machine, export, drop a file, screenshot") {
   LABANSEG_REQUIRE_SHARED_DATA();
   const Sandbox box("editor_ui_export");
-  EditorApp app(options_for({take_86()}));
-  busy_baselines(app);
-  test::UiDriver ui(app);
-  REQUIRE(app.wait_for_jobs());
-  ui.frames(2);
+  Velocity86 open;
+  EditorApp& app = open.app;
+  test::UiDriver& ui = open.ui;
   // Accept three merged proposals that do not overlap.
   const auto& merged = app.doc().proposals("velocity")->row(kRowMerged)->segments;
   int last_end = -1, accepted = 0;
@@ -324,6 +401,73 @@ TEST_CASE("editor UI: state machine, export, drop a file, screenshot") {
   ui.frames(1);
   CHECK(app.doc().take()->native_frame_count() == 1549);
   CHECK(app.last_error().find("window.png") != std::string::npos);
+}
+
+TEST_CASE("editor UI: accept all of one type, name the type, one state per type with its variations") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const Sandbox box("editor_ui_types");
+  Velocity86 open;
+  EditorApp& app = open.app;
+  test::UiDriver& ui = open.ui;
+  // The take's behaviours are on the timeline.
+  REQUIRE(app.doc().behaviours() != nullptr);
+  CHECK(app.doc().behaviours()->behaviours.size() >= 2);
+  CHECK(ui.has("row:behaviours"));
+
+  const int pick = biggest_type_proposal(app.doc(), "velocity");
+  REQUIRE(pick >= 0);
+  const std::vector<int> same = app.doc().proposals_of_type("velocity", kRowMerged, pick);
+  REQUIRE(same.size() >= 2);
+  ui.click("seg:velocity:both:" + std::to_string(pick));
+  REQUIRE(app.ui().selection.kind == SelectionKind::kProposal);
+  ui.frames(1);
+  ui.click("accept_type");  // the selection panel's "Accept all of this type (N)"
+  REQUIRE(app.doc().clips().size() == same.size());
+  const int type = app.doc().clips()[0].type;
+  CHECK(type >= 0);
+  for (const AcceptedClip& c : app.doc().clips()) CHECK(c.type == type);
+  CHECK(app.doc().undo_label() == "Accept all of type");
+  CHECK(app.ui().selection.kind == SelectionKind::kClip);
+
+  // Renaming the selected clip offers to name its type; taking the offer names the others.
+  const int renamed = app.ui().selection.clip_id;
+  ui.frames(1);
+  ui.click("clip_name");
+  ui.type("kick");
+  ui.key(ImGuiKey_Enter);
+  ui.frames(2);
+  REQUIRE(app.doc().clip(renamed)->name == "kick");
+  REQUIRE(ui.has("name_type"));
+  ui.click("name_type");
+  CHECK(app.doc().type_name(type) == "kick");
+  for (const AcceptedClip& c : app.doc().clips()) CHECK(c.name.rfind("kick", 0) == 0);
+
+  // The state machine panel suggests one state per type: one state, every clip a variation.
+  ui.frames(1);
+  ui.click("states_by_type");
+  REQUIRE(app.doc().edits().state_machine.states_by_type);
+  const StateMachine m = app.doc().state_machine();
+  REQUIRE(m.states.size() == 1);
+  CHECK(m.states[0].name == "kick");
+  CHECK(m.states[0].variations.size() == same.size());
+  ui.frames(1);
+  CHECK(ui.has("state:0"));
+  CHECK_FALSE(ui.has("state:1"));
+  CHECK(ui.has("order:" + std::to_string(type)));
+
+  // The export carries it: extras with type and variation, the state with its variations.
+  const std::string glb = box.dir + "/types.glb";
+  REQUIRE(app.export_glb(glb));
+  const nlohmann::json gltf = glb_json(glb);
+  REQUIRE(gltf["animations"].size() == same.size());
+  for (std::size_t k = 0; k < same.size(); ++k) {
+    CHECK(gltf["animations"][k]["extras"]["labanseg"]["type"] == type);
+    CHECK(gltf["animations"][k]["extras"]["labanseg"]["variation"] == k);
+  }
+  const nlohmann::json& state = gltf["scenes"][0]["extras"]["labanseg"]["state_machine"]["states"][0];
+  CHECK(state["name"] == "kick");
+  CHECK(state["variations"].size() == same.size());
+  CHECK(state["order"] == "sequence");
 }
 
 TEST_CASE("editor UI: heatmap hover and click with an LMA method") {
@@ -439,10 +583,8 @@ TEST_CASE("docs: editor screenshots") {
   EditorOptions o = options_for({take_86()});
   o.model_path = model;
   o.method = "lma-paper";
-  EditorApp app(o);
-  test::UiDriver ui(app);
-  REQUIRE(app.wait_for_jobs(300.0));
-  ui.frames(2);
+  OpenTake open(o);
+  EditorApp& app = open.app;
   EditorDocument& doc = app.doc();
   const std::string method = doc.current_method();
   const ProposalSet* set = doc.proposals(method);
@@ -457,15 +599,7 @@ TEST_CASE("docs: editor screenshots") {
   for (std::size_t i = 0; i < merged.size() && doc.clips().size() < 7; ++i) {
     const Segment& s = merged[i];
     if (s.start_frame30 <= last_end || s.end_frame30 - s.start_frame30 < 25) continue;
-    std::string label = "motion";
-    double best = 0.0;
-    for (const TruthSpan& t : truth) {
-      const double a = std::max(t.start_s, s.start_frame30 / 30.0), b = std::min(t.end_s, s.end_frame30 / 30.0);
-      if (b - a > best) {
-        best = b - a;
-        label = t.label;
-      }
-    }
+    const std::string label = label_overlapping_most(truth, s.start_frame30, s.end_frame30);
     const int id = doc.accept_proposal(method, kRowMerged, static_cast<int>(i));
     const int n = ++used[label];
     doc.rename_clip(id, n == 1 ? label : label + "_" + std::to_string(n));
@@ -487,13 +621,52 @@ TEST_CASE("docs: editor screenshots") {
   const auto& right = set->row(kRowRightArm)->segments;
   REQUIRE_FALSE(right.empty());
   const std::size_t pick = right.size() / 2;
-  ui.frames(2);
-  ui.click("seg:" + method + ":right_arm:" + std::to_string(pick));
-  app.ui().playhead_s = (right[pick].start_frame30 + 0.45 * (right[pick].end_frame30 - right[pick].start_frame30)) / 30.0;
-  app.ui().frame_character = true;
-  ui.move(-1000.f, -1000.f, 3);
   const std::string dir = out;
-  app.request_screenshot(dir + "/editor.png", dir + "/editor");
-  ui.frames(1);
-  CHECK(png_width(dir + "/editor.png") == 1600);
+  shoot_with_selection(app, open.ui, "seg:" + method + ":right_arm:" + std::to_string(pick), right[pick],
+                       dir + "/editor.png", dir + "/editor");
+}
+
+// docs/images/editor_types_86_01.png (docs/editor.md, "Motion types and behaviours"): 86_01 with
+// the default method, the two largest motion types of the merged row accepted and named after
+// the 86_01.motions.csv label they overlap most, one state per type. Written only when
+// LABANSEG_DOCS_DIR is set:
+//   LABANSEG_DOCS_DIR=docs xvfb-run -a -s "-screen 0 1600x900x24"
+//   build/tests/editor/editor_ui_tests --test-case="docs: editor types*"
+TEST_CASE("docs: editor types screenshot") {
+  const char* out = std::getenv("LABANSEG_DOCS_DIR");
+  if (out == nullptr || !test::have_data("docs types screenshot")) return;
+  const Sandbox box("editor_docs_types");
+  EditorOptions o = options_for({take_86()});
+  o.model_path = test::source_path("assets/models/effort.lsm");
+  o.method = "lma";
+  OpenTake open(o);
+  EditorDocument& doc = open.app.doc();
+  const std::string method = doc.current_method();
+  const auto& merged = doc.proposals(method)->row(kRowMerged)->segments;
+  const auto truth = read_truth_csv(test::data_path("cmu86/86_01.motions.csv"), 120.0);
+  for (int round = 0; round < 2; ++round) {
+    const int pick = biggest_type_proposal(doc, method);
+    if (pick < 0) break;
+    const int first_new = doc.edits().next_clip_id;
+    REQUIRE(doc.accept_all_of_type(method, kRowMerged, pick) > 0);
+    std::map<std::string, int> votes;
+    int type = -1;
+    for (const AcceptedClip& c : doc.clips()) {
+      if (c.id < first_new) continue;
+      ++votes[label_overlapping_most(truth, c.start_frame30, c.end_frame30)];
+      type = c.type;
+    }
+    const auto top = std::max_element(votes.begin(), votes.end(),
+                                      [](const auto& a, const auto& b) { return a.second < b.second; });
+    // Two types of one label get names made unique by their clips and states ("walk_2").
+    doc.name_type(type, top != votes.end() ? top->first : "motion");
+  }
+  doc.suggest_transitions();
+  doc.set_states_by_type(true);
+  // A proposal of the merged row selected, the playhead inside it.
+  const std::size_t pick = merged.size() / 3;
+  const std::string dir = std::string(out) + "/images";
+  fs::create_directories(dir);
+  shoot_with_selection(open.app, open.ui, "seg:" + method + ":both:" + std::to_string(pick), merged[pick],
+                       dir + "/editor_types_86_01.png");
 }

@@ -123,6 +123,9 @@ struct EditorUiState {
   std::array<char, 128> clip_name_buffer{};
   int clip_name_buffer_id = 0;
   std::array<char, 64> event_name_buffer{};
+  // After a rename of a clip of a motion type: offer to name the type after it (-1: no offer).
+  int type_name_offer = -1;
+  std::string type_name_offer_name;
   // Timeline edge drag in progress (committed to the document on release).
   int drag_clip_id = 0;
   int drag_edge = 0;  // -1 start, +1 end, 2 whole clip

@@ -20,6 +20,30 @@ ImU32 row_colour(const std::string& limb) {
   return kMergedColour;
 }
 
+ImU32 type_colour(int type, ImU32 fallback) {
+  // Tableau 10's hues lightened for a dark background. The first types avoid the sides' blue
+  // and red-orange (the viewport's left and right), which come last.
+  static constexpr ImU32 kTypes[] = {
+      IM_COL32(95, 200, 195, 255),  IM_COL32(240, 200, 80, 255), IM_COL32(250, 160, 185, 255),
+      IM_COL32(120, 195, 95, 255),  IM_COL32(185, 135, 210, 255), IM_COL32(245, 150, 55, 255),
+      IM_COL32(95, 160, 225, 255),  IM_COL32(235, 95, 95, 255)};
+  if (type < 0) return fallback;
+  return kTypes[static_cast<std::size_t>(type) % (sizeof kTypes / sizeof kTypes[0])];
+}
+
+ImU32 behaviour_colour(int type) {
+  static constexpr ImU32 kBehaviours[] = {
+      IM_COL32(120, 140, 170, 255), IM_COL32(170, 140, 110, 255), IM_COL32(120, 160, 130, 255),
+      IM_COL32(165, 120, 150, 255), IM_COL32(160, 160, 115, 255), IM_COL32(115, 155, 160, 255)};
+  return kBehaviours[static_cast<std::size_t>(std::max(0, type)) % (sizeof kBehaviours / sizeof kBehaviours[0])];
+}
+
+std::string behaviour_label(int type) {
+  const int t = std::max(0, type);
+  const std::string letter(1, static_cast<char>('A' + t % 26));
+  return t < 26 ? letter : letter + std::to_string(t / 26 + 1);
+}
+
 const char* row_label(const std::string& limb) {
   if (limb == kRowRightArm) return "right arm";
   if (limb == kRowLeftArm) return "left arm";
@@ -75,6 +99,41 @@ void select(EditorDocument& doc, EditorUiState& ui, const EditorSelection& selec
     ui.playing = true;
     ui.loop_selection = true;
   }
+}
+
+int accept_all_of_type(EditorDocument& doc, EditorUiState& ui) {
+  const EditorSelection sel = ui.selection;
+  const SelectedSpan picked = selected_span(doc, ui);
+  if (sel.kind != SelectionKind::kProposal || picked.proposal == nullptr) return 0;
+  const int span0 = picked.start30, span1 = picked.end30;
+  const int first_new = doc.edits().next_clip_id;
+  const int accepted = doc.accept_all_of_type(sel.method, sel.limb, sel.index);
+  if (accepted == 0) {
+    ui.status = "Nothing to accept: the proposal has no type, or its type's proposals overlap clips";
+    return 0;
+  }
+  int chosen = first_new;
+  for (const AcceptedClip& c : doc.clips()) {
+    if (c.id >= first_new && c.start_frame30 == span0 && c.end_frame30 == span1) chosen = c.id;
+  }
+  EditorSelection s;
+  s.kind = SelectionKind::kClip;
+  s.clip_id = chosen;
+  ui.selection = s;
+  ui.status = "Accepted " + std::to_string(accepted) + " clips of " + doc.type_name(doc.clip(chosen)->type);
+  return accepted;
+}
+
+void offer_type_name(const EditorDocument& doc, EditorUiState& ui, int id) {
+  ui.type_name_offer = -1;
+  const AcceptedClip* c = doc.clip(id);
+  if (c == nullptr || c->type < 0) return;
+  const bool unnamed = std::any_of(doc.clips().begin(), doc.clips().end(), [&](const AcceptedClip& o) {
+    return o.type == c->type && !o.own_name;
+  });
+  if (!unnamed) return;
+  ui.type_name_offer = c->type;
+  ui.type_name_offer_name = c->name;
 }
 
 void validate_selection(const EditorDocument& doc, EditorUiState& ui) {
@@ -230,7 +289,9 @@ void handle_editor_shortcuts(EditorDocument& doc, EditorUiState& ui) {
   if (ctrl) return;
   if (pressed(ImGuiKey_Space)) ui.playing = !ui.playing;
   if (typed('f')) ui.frame_character = true;
-  if (typed('a')) {
+  if (typed('a') && io.KeyShift && sel.kind == SelectionKind::kProposal) {
+    panels::accept_all_of_type(doc, ui);
+  } else if (typed('a')) {
     int id = 0;
     if (sel.kind == SelectionKind::kProposal) {
       id = doc.accept_proposal(sel.method, sel.limb, sel.index);

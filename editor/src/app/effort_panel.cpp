@@ -1,6 +1,7 @@
 // The selection and its Effort: what is selected (a proposal, a clip, a heatmap span), the
-// clip's name (editable) and bounds, and the four Effort factors as bars split into the
-// indulging, neutral and condensing outputs, the winning element named.
+// clip's name (editable; renaming a clip of a motion type offers to name the type) and bounds,
+// its motion type ("accept all of this type" on a proposal), and the four Effort factors as
+// bars split into the indulging, neutral and condensing outputs, the winning element named.
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -74,6 +75,31 @@ void effort_bars(const std::array<float, 12>& e) {
   ImGui::TextDisabled("indulging | neutral | condensing;  ? = not confident");
 }
 
+// A typed clip's type: its colour and name, which variation it is, and, after a rename, the
+// offer to give the type the clip's new name.
+void clip_type_line(EditorDocument& doc, EditorUiState& ui, const AcceptedClip& clip) {
+  const int count = doc.type_clip_count(clip.type);
+  const int variation = doc.export_clips()[static_cast<std::size_t>(doc.clip_index(clip.id))].variation;
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(panels::type_colour(clip.type, panels::kMutedText)), "%s",
+                     doc.type_name(clip.type).c_str());
+  ImGui::SameLine();
+  ImGui::TextDisabled("variation %d of %d", variation + 1, count);
+  if (ui.type_name_offer != clip.type) return;
+  const std::string offer = "Name the type \"" + ui.type_name_offer_name + "\"";
+  if (ImGui::SmallButton(offer.c_str())) {
+    if (doc.name_type(clip.type, ui.type_name_offer_name)) {
+      ui.status = "Named the type " + ui.type_name_offer_name + " and its unnamed clips after it";
+    }
+    ui.type_name_offer = -1;
+  }
+  panels::anchor_last_item(ui, "name_type");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Names the motion type (its state) and its clips that have no name of their own");
+  }
+  ImGui::SameLine();
+  if (ImGui::SmallButton("No")) ui.type_name_offer = -1;
+}
+
 }  // namespace
 
 void draw_effort_panel(EditorDocument& doc, EditorUiState& ui) {
@@ -108,6 +134,7 @@ void draw_effort_panel(EditorDocument& doc, EditorUiState& ui) {
       const std::string old = s.clip->name;
       if (doc.rename_clip(id, ui.clip_name_buffer.data())) {
         ui.status = "Renamed " + old + " to " + doc.clip(id)->name;
+        offer_type_name(doc, ui, id);
       } else if (old != ui.clip_name_buffer.data()) {
         ui.status = "A clip name must be non-empty and unique";
       }
@@ -122,6 +149,7 @@ void draw_effort_panel(EditorDocument& doc, EditorUiState& ui) {
       return;
     }
     ImGui::TextDisabled("%s, %s", s.clip->method.c_str(), row_label(s.clip->limb));
+    if (s.clip->type >= 0) clip_type_line(doc, ui, *s.clip);
   } else if (s.proposal != nullptr) {
     ImGui::Text("Proposal #%d", ui.selection.index + 1);
     ImGui::SameLine();
@@ -138,6 +166,23 @@ void draw_effort_panel(EditorDocument& doc, EditorUiState& ui) {
         return;
       }
     }
+    if (s.proposal->type >= 0) {
+      ImGui::SameLine();
+      const int n = static_cast<int>(doc.proposals_of_type(ui.selection.method, ui.selection.limb, ui.selection.index).size());
+      const std::string label = "Accept all of this type (" + std::to_string(n) + ")";
+      if (n == 0) ImGui::BeginDisabled();
+      const bool all = ImGui::SmallButton(label.c_str());
+      if (n == 0) ImGui::EndDisabled();
+      anchor_last_item(ui, "accept_type");
+      if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip("Shift+A: accepts the proposals of this row with the same motion type that are not\n"
+                          "rejected and do not overlap a clip, as clips of one type (one undo step)");
+      }
+      if (all && accept_all_of_type(doc, ui) > 0) {
+        ImGui::End();
+        return;
+      }
+    }
     ImGui::SameLine();
     if (rejected ? ImGui::SmallButton("Restore") : ImGui::SmallButton("Reject (R)")) {
       if (rejected) {
@@ -149,6 +194,12 @@ void draw_effort_panel(EditorDocument& doc, EditorUiState& ui) {
     if (rejected) {
       ImGui::SameLine();
       ImGui::TextDisabled("rejected");
+    }
+    if (s.proposal->type >= 0) {
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(type_colour(s.proposal->type, kMutedText)),
+                         "motion type %d", s.proposal->type);
+      ImGui::SameLine();
+      ImGui::TextDisabled("similarity to its centre %.2f", s.proposal->type_similarity);
     }
   } else {
     ImGui::TextUnformatted("Heatmap span");

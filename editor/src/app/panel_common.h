@@ -22,6 +22,13 @@ constexpr ImU32 kMutedText = IM_COL32(160, 160, 170, 255);
 
 // Colour of a proposal row ("right_arm", "left_arm", "both").
 ImU32 row_colour(const std::string& limb);
+// Motion types (Segment::type, AcceptedClip::type): eight hues an animator tells apart on a
+// dark background, light enough for dark text, cycling beyond eight; `fallback` for -1.
+ImU32 type_colour(int type, ImU32 fallback);
+// Behaviour types (Behaviour::type): muted tones of their own, so that a behaviour is never
+// mistaken for a motion type; labelled by letter ("A", "B", ... "Z", then "A2"...).
+ImU32 behaviour_colour(int type);
+std::string behaviour_label(int type);
 // "right arm", "left arm", "both arms".
 const char* row_label(const std::string& limb);
 // Colour with its alpha scaled by `alpha` in [0, 1].
@@ -41,6 +48,14 @@ SelectedSpan selected_span(const EditorDocument& doc, const EditorUiState& ui);
 
 // Selecting a span moves the playhead to its start; `play` also starts looping playback.
 void select(EditorDocument& doc, EditorUiState& ui, const EditorSelection& selection, bool play);
+// "Accept all of this type" on the selected proposal (EditorDocument::accept_all_of_type);
+// selects the clip made from the selected proposal and says how many were accepted. Returns
+// that count (0: nothing selected, no type, or nothing left to accept).
+int accept_all_of_type(EditorDocument& doc, EditorUiState& ui);
+// After the animator renamed clip `id`: when it has a motion type with clips still unnamed,
+// remember to offer naming the type after it (EditorUiState::type_name_offer).
+void offer_type_name(const EditorDocument& doc, EditorUiState& ui, int id);
+
 // Clears a selection that no longer exists (after undo, re-segmentation).
 void validate_selection(const EditorDocument& doc, EditorUiState& ui);
 

@@ -1,10 +1,13 @@
-// The state machine panel: accepted clips are states (named after the clips, in take order);
-// a graph shows them with their transitions, a table edits the transitions (from, to,
-// condition: the clip's end, an Effort element, or a named event). Transitions can be
-// suggested from the order in the take.
+// The state machine panel: accepted clips are states (named after the clips, in take order),
+// or, as suggested for motion types, one state per type whose clips are its variations, played
+// in order or at random (the animator's choice per type); a graph shows the states with their
+// transitions, a table edits the transitions (from, to, condition: the clip's end, an Effort
+// element, or a named event) or, per type, each state's variations and order. Transitions can
+// be suggested from the order in the take.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 
@@ -44,39 +47,98 @@ void arrow_head(ImDrawList* dl, ImVec2 tip, ImVec2 dir, ImU32 colour) {
                         ImVec2(tip.x - d.x * 9 - n.x * 4.5f, tip.y - d.y * 9 - n.y * 4.5f), colour);
 }
 
-void graph(EditorDocument& doc, EditorUiState& ui, float height) {
+// What the graph draws: states as nodes laid out in take order, transitions as arrows.
+struct GraphNode {
+  std::string label;
+  int select_clip = 0;  // clip selected by a click (a type state: its first variation)
+  int variations = 1;
+  ImU32 accent = kNodeBorder;
+  bool entry = false;
+  std::string tooltip;
+};
+struct GraphEdge {
+  int from = 0, to = 0;  // node indices
+  std::string label;     // "end", an Effort element, an event
+  bool highlighted = false;  // drawn yellow: made by hand (per clip) or not on the clip's end (per type)
+};
+
+// One node per clip, the document's transitions between them.
+void clip_graph(const EditorDocument& doc, std::vector<GraphNode>& nodes, std::vector<GraphEdge>& edges) {
   const std::vector<AcceptedClip>& clips = doc.clips();
+  const DocumentStateMachine& sm = doc.edits().state_machine;
+  const int entry = sm.entry_clip != 0 ? sm.entry_clip : clips.front().id;
+  for (const AcceptedClip& c : clips) {
+    char tip[256];
+    std::snprintf(tip, sizeof tip, "%s: %.2f - %.2f s%s", c.name.c_str(), c.start_frame30 / 30.0, c.end_frame30 / 30.0,
+                  c.id == entry ? "  (entry state)" : "");
+    nodes.push_back({c.name, c.id, 1, panels::type_colour(c.type, kNodeBorder), c.id == entry, tip});
+  }
+  for (const DocumentTransition& t : sm.transitions) {
+    const int from = doc.clip_index(t.from_clip), to = doc.clip_index(t.to_clip);
+    if (from >= 0 && to >= 0) edges.push_back({from, to, condition_label(t.condition), !t.suggested});
+  }
+}
+
+// One node per state of the document's machine (one per motion type), its transitions.
+void type_graph(const EditorDocument& doc, std::vector<GraphNode>& nodes, std::vector<GraphEdge>& edges) {
+  const StateMachine m = doc.state_machine();
+  const std::vector<AcceptedClip>& clips = doc.clips();
+  for (std::size_t i = 0; i < m.states.size(); ++i) {
+    const StateMachineState& st = m.states[i];
+    const std::vector<int> variations = st.clips();
+    std::string tip = st.name + ": " + std::to_string(variations.size()) + " variation" +
+                      (variations.size() == 1 ? "" : "s") + ", " + variation_order_name(st.order) + "\n";
+    for (int v : variations) tip += "  " + clips[static_cast<std::size_t>(v)].name + "\n";
+    if (static_cast<int>(i) == m.initial) tip += "(entry state)";
+    nodes.push_back({st.name, clips[static_cast<std::size_t>(st.clip)].id, static_cast<int>(variations.size()),
+                     panels::type_colour(st.type, kNodeBorder), static_cast<int>(i) == m.initial, tip});
+  }
+  for (const StateMachineTransition& t : m.transitions) {
+    edges.push_back({t.from, t.to, condition_label(t.condition), t.condition.kind != ConditionKind::kOnEnd});
+  }
+}
+
+constexpr float kNodeW = 100.f, kNodeH = 26.f, kGapX = 30.f, kGapY = 24.f;
+
+int graph_columns(float width) { return std::max(1, static_cast<int>((width - 16.f + kGapX) / (kNodeW + kGapX))); }
+
+void graph(EditorDocument& doc, EditorUiState& ui, float height) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const float width = ImGui::GetContentRegionAvail().x;
   ImGui::InvisibleButton("##sm_graph", ImVec2(width, height));
   panels::anchor_last_item(ui, "state_graph");
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + height), IM_COL32(26, 27, 31, 255), 4.f);
-  if (clips.empty()) {
+  if (doc.clips().empty()) {
     const char* t = "Accepted clips become states here.";
     const ImVec2 ts = ImGui::CalcTextSize(t);
     dl->AddText(ImVec2(p0.x + 0.5f * (width - ts.x), p0.y + 0.5f * (height - ts.y)), panels::kMutedText, t);
     return;
   }
+  std::vector<GraphNode> nodes;
+  std::vector<GraphEdge> edges;
+  const bool by_type = doc.edits().state_machine.states_by_type;
+  if (by_type) {
+    type_graph(doc, nodes, edges);
+  } else {
+    clip_graph(doc, nodes, edges);
+  }
   // Layout: a grid in take order, rows wrapping.
-  const float node_w = 100.f, node_h = 26.f, gap_x = 30.f, gap_y = 24.f;
-  const int cols = std::max(1, static_cast<int>((width - 16.f + gap_x) / (node_w + gap_x)));
-  std::map<int, ImVec2> pos;  // node top-left by clip id
-  for (std::size_t i = 0; i < clips.size(); ++i) {
+  const float node_w = kNodeW, node_h = kNodeH, gap_x = kGapX, gap_y = kGapY;
+  const int cols = graph_columns(width);
+  std::vector<ImVec2> pos;  // node top-left
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
-    pos[clips[i].id] = ImVec2(p0.x + 10.f + static_cast<float>(c) * (node_w + gap_x),
-                              p0.y + 12.f + static_cast<float>(r) * (node_h + gap_y));
+    pos.emplace_back(p0.x + 10.f + static_cast<float>(c) * (node_w + gap_x),
+                     p0.y + 12.f + static_cast<float>(r) * (node_h + gap_y));
   }
   dl->PushClipRect(p0, ImVec2(p0.x + width, p0.y + height), true);
-  const DocumentStateMachine& sm = doc.edits().state_machine;
-  const int entry = sm.entry_clip != 0 ? sm.entry_clip : clips.front().id;
-  for (const DocumentTransition& t : sm.transitions) {
-    const auto a = pos.find(t.from_clip), b = pos.find(t.to_clip);
-    if (a == pos.end() || b == pos.end()) continue;
-    const ImVec2 ca(a->second.x + node_w * 0.5f, a->second.y + node_h * 0.5f);
-    const ImVec2 cb(b->second.x + node_w * 0.5f, b->second.y + node_h * 0.5f);
-    const std::string label = condition_label(t.condition);
-    const ImU32 col = t.suggested ? kArrow : IM_COL32(255, 214, 64, 230);
+  for (const GraphEdge& t : edges) {
+    const ImVec2 a = pos[static_cast<std::size_t>(t.from)], b = pos[static_cast<std::size_t>(t.to)];
+    const ImVec2 ca(a.x + node_w * 0.5f, a.y + node_h * 0.5f);
+    const ImVec2 cb(b.x + node_w * 0.5f, b.y + node_h * 0.5f);
+    const std::string& label = t.label;
+    const ImU32 col = t.highlighted ? IM_COL32(255, 214, 64, 230) : kArrow;
     if (std::abs(ca.y - cb.y) < 1.f && cb.x > ca.x && cb.x - ca.x < node_w + gap_x + 1.f) {
       // Neighbours on a row: a straight arrow.
       const ImVec2 s(ca.x + node_w * 0.5f, ca.y), e(cb.x - node_w * 0.5f - 1.f, cb.y);
@@ -111,34 +173,90 @@ void graph(EditorDocument& doc, EditorUiState& ui, float height) {
   }
   const panels::SelectedSpan sel = panels::selected_span(doc, ui);
   const ImVec2 mouse = ImGui::GetIO().MousePos;
-  for (const AcceptedClip& c : clips) {
-    const ImVec2 a = pos[c.id], b(a.x + node_w, a.y + node_h);
-    const bool is_sel = sel.clip == &c;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const GraphNode& n = nodes[i];
+    const ImVec2 a = pos[i], b(a.x + node_w, a.y + node_h);
+    const bool is_sel = sel.clip != nullptr && sel.clip->id == n.select_clip;
+    panels::anchor_rect(ui, "state:" + std::to_string(i), a, b);
+    // A state with variations: a stack of cards, one offset shadow per extra variation (up to 2).
+    for (int k = std::min(n.variations - 1, 2); k >= 1; --k) {
+      const float d = 3.f * static_cast<float>(k);
+      dl->AddRectFilled(ImVec2(a.x + d, a.y - d), ImVec2(b.x + d, b.y - d), kNodeFill, 6.f);
+      dl->AddRect(ImVec2(a.x + d, a.y - d), ImVec2(b.x + d, b.y - d), panels::with_alpha(n.accent, 0.6f), 6.f);
+    }
     dl->AddRectFilled(a, b, kNodeFill, 6.f);
-    dl->AddRect(a, b, is_sel ? panels::kSelectionColour : kNodeBorder, 6.f, 0, is_sel ? 2.5f : 1.2f);
-    if (c.id == entry) {
+    dl->AddRect(a, b, is_sel ? panels::kSelectionColour : n.accent, 6.f, 0, is_sel ? 2.5f : 1.2f);
+    if (n.entry) {
       dl->AddTriangleFilled(ImVec2(a.x - 9.f, a.y + 7.f), ImVec2(a.x - 9.f, b.y - 7.f), ImVec2(a.x - 2.f, a.y + node_h * 0.5f),
                             panels::kPlayheadColour);
     }
+    const std::string text = n.variations > 1 ? n.label + " x" + std::to_string(n.variations) : n.label;
     dl->PushClipRect(ImVec2(a.x + 4.f, a.y), ImVec2(b.x - 4.f, b.y), true);
-    const ImVec2 ts = ImGui::CalcTextSize(c.name.c_str());
+    const ImVec2 ts = ImGui::CalcTextSize(text.c_str());
     dl->AddText(ImVec2(a.x + std::max(6.f, 0.5f * (node_w - ts.x)), a.y + 0.5f * (node_h - ts.y)),
-                IM_COL32(230, 240, 232, 255), c.name.c_str());
+                IM_COL32(230, 240, 232, 255), text.c_str());
     dl->PopClipRect();
     if (ImGui::IsItemHovered() && mouse.x >= a.x && mouse.x <= b.x && mouse.y >= a.y && mouse.y <= b.y) {
-      ImGui::SetTooltip("%s: %.2f - %.2f s%s", c.name.c_str(), c.start_frame30 / 30.0, c.end_frame30 / 30.0,
-                        c.id == entry ? "  (entry state)" : "");
+      ImGui::SetTooltip("%s", n.tooltip.c_str());
       if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         EditorSelection s;
         s.kind = SelectionKind::kClip;
-        s.clip_id = c.id;
+        s.clip_id = n.select_clip;
         panels::select(doc, ui, s, ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left));
       }
     }
   }
   dl->PopClipRect();
-  const char* key = "grey: when the clip ends   yellow: Effort or event (labelled)";
+  const char* key = by_type ? "x N: a type's N variations   yellow: Effort or event"
+                            : "grey: suggested from take order   yellow: made or edited by hand (labelled)";
   dl->AddText(ImVec2(p0.x + 8.f, p0.y + height - ImGui::GetFontSize() - 4.f), panels::kMutedText, key);
+}
+
+// A table filling the rest of the panel (at least 60 px), its header row kept in view.
+bool begin_table(const char* id, int columns) {
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_SizingStretchProp;
+  const float h = std::max(60.f, ImGui::GetContentRegionAvail().y);
+  if (!ImGui::BeginTable(id, columns, flags, ImVec2(0, h))) return false;
+  ImGui::TableSetupScrollFreeze(0, 1);
+  return true;
+}
+
+// One state per type: each state, its variations and the order it plays them in.
+void type_states_table(EditorDocument& doc, EditorUiState& ui) {
+  const StateMachine m = doc.state_machine();
+  const std::vector<AcceptedClip>& clips = doc.clips();
+  if (!begin_table("##type_states", 3)) return;
+  ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthStretch, 0.8f);
+  ImGui::TableSetupColumn("variations (take order)", ImGuiTableColumnFlags_WidthStretch, 1.6f);
+  ImGui::TableSetupColumn("order", ImGuiTableColumnFlags_WidthFixed, 86.f);
+  ImGui::TableHeadersRow();
+  for (std::size_t i = 0; i < m.states.size(); ++i) {
+    const StateMachineState& st = m.states[i];
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(panels::type_colour(st.type, panels::kMutedText)), "%s",
+                       st.name.c_str());
+    ImGui::TableNextColumn();
+    std::string names;
+    for (int v : st.clips()) names += (names.empty() ? "" : ", ") + clips[static_cast<std::size_t>(v)].name;
+    ImGui::TextWrapped("%s", names.c_str());
+    ImGui::TableNextColumn();
+    if (st.type >= 0 && st.clips().size() > 1) {
+      int order = st.order == VariationOrder::kRandom ? 1 : 0;
+      const char* orders[] = {"in order", "random"};
+      ImGui::SetNextItemWidth(-1.f);
+      if (ImGui::Combo("##order", &order, orders, 2)) {
+        doc.set_type_order(st.type, order == 1 ? VariationOrder::kRandom : VariationOrder::kSequence);
+      }
+      panels::anchor_last_item(ui, "order:" + std::to_string(st.type));
+    } else {
+      ImGui::TextDisabled("-");
+    }
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
 }
 
 bool clip_combo(const char* id, const EditorDocument& doc, int& clip_id) {
@@ -161,11 +279,7 @@ void transitions_table(EditorDocument& doc, EditorUiState& ui) {
   static std::map<int, std::array<char, 64>> event_buffers;
   static int editing_row = -1;
   const auto& transitions = doc.edits().state_machine.transitions;
-  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_ScrollY |
-                                ImGuiTableFlags_SizingStretchProp;
-  const float h = std::max(60.f, ImGui::GetContentRegionAvail().y);
-  if (!ImGui::BeginTable("##transitions", 5, flags, ImVec2(0, h))) return;
-  ImGui::TableSetupScrollFreeze(0, 1);
+  if (!begin_table("##transitions", 5)) return;
   ImGui::TableSetupColumn("from", ImGuiTableColumnFlags_WidthStretch, 1.f);
   ImGui::TableSetupColumn("to", ImGuiTableColumnFlags_WidthStretch, 1.f);
   ImGui::TableSetupColumn("when", ImGuiTableColumnFlags_WidthStretch, 0.8f);
@@ -277,14 +391,31 @@ void draw_state_machine_panel(EditorDocument& doc, EditorUiState& ui) {
   if (sel.clip == nullptr) ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Make the selected clip the entry state");
 
+  // The suggestion for motion types: one state per type, its clips the variations.
+  bool by_type = doc.edits().state_machine.states_by_type;
+  if (ImGui::Checkbox("One state per type", &by_type)) {
+    doc.set_states_by_type(by_type);
+    ui.status = by_type ? "One state per motion type; its clips are its variations" : "One state per clip";
+  }
+  anchor_last_item(ui, "states_by_type");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("Clips of one motion type (eight kicks) become one state whose variations they are;\n"
+                      "transitions between clips join their types' states");
+  }
+
   // The graph takes the height its rows need (up to two thirds), the table the rest.
   const float avail = ImGui::GetContentRegionAvail().y;
   const float width = ImGui::GetContentRegionAvail().x;
-  const int cols = std::max(1, static_cast<int>((width - 16.f + 30.f) / (100.f + 30.f)));
-  const int rows = std::max(1, (static_cast<int>(doc.clips().size()) + cols - 1) / cols);
-  const float needed = 12.f + static_cast<float>(rows) * (26.f + 24.f) + ImGui::GetFontSize() + 6.f;
+  const int cols = graph_columns(width);
+  const int states = by_type ? static_cast<int>(doc.state_machine().states.size()) : static_cast<int>(doc.clips().size());
+  const int rows = std::max(1, (states + cols - 1) / cols);
+  const float needed = 12.f + static_cast<float>(rows) * (kNodeH + kGapY) + ImGui::GetFontSize() + 6.f;
   graph(doc, ui, std::clamp(needed, 80.f, avail * 0.66f));
-  transitions_table(doc, ui);
+  if (by_type) {
+    type_states_table(doc, ui);
+  } else {
+    transitions_table(doc, ui);
+  }
   ImGui::End();
 }
 

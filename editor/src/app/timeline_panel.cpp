@@ -1,6 +1,8 @@
 // The timeline (Tracy-style rows over one time axis): a ruler in seconds and native frames,
-// the playhead, the current method's proposal rows (right arm, left arm, both arms merged),
-// the merged rows of the other methods run so far, and the accepted clips. Click selects,
+// the playhead, the take's behaviours (lettered by behaviour type), the current method's
+// proposal rows (right arm, left arm, both arms merged), the merged rows of the other methods
+// run so far, and the accepted clips. Proposals and clips are coloured by motion type (untyped
+// ones by row). Click selects (a behaviour: its span, which A accepts as a clip),
 // double-click plays, clip edges drag, the wheel zooms around the mouse, Shift+wheel or a
 // middle-drag pans.
 #include <algorithm>
@@ -17,10 +19,14 @@ constexpr float kRulerHeight = 30.f;
 constexpr float kRowHeight = 30.f;
 constexpr float kOtherRowHeight = 20.f;
 constexpr float kClipRowHeight = 40.f;
+constexpr float kBehaviourRowHeight = 24.f;
 constexpr float kEdgeGrab = 5.f;
 
+enum class RowKind { kProposals, kBehaviours, kClips };
+
 struct Row {
-  std::string method;  // empty for the clips row
+  RowKind kind = RowKind::kProposals;
+  std::string method;  // kProposals only
   std::string limb;
   std::string label;
   float y0 = 0, y1 = 0;
@@ -146,9 +152,12 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
   std::vector<Row> rows;
   const std::string& current = doc.current_method();
   float y = kRulerHeight;
+  const BehaviourSegmentation& behaviours = take->behaviours;
+  rows.push_back({RowKind::kBehaviours, "", "", "Behaviours", y, y + kBehaviourRowHeight, kMutedText, {}, 1});
+  y += kBehaviourRowHeight + 4.f;
   auto add_row = [&](const std::string& method, const ProposalRow* r, const std::string& limb, std::string label,
                      float height, ImU32 colour) {
-    Row row{method, limb, std::move(label), y, 0.f, colour, {}, 1};
+    Row row{RowKind::kProposals, method, limb, std::move(label), y, 0.f, colour, {}, 1};
     if (r != nullptr) assign_lanes(row, r->segments);
     const float lanes = static_cast<float>(std::min(row.lanes, 3));
     row.y1 = y + height * (lanes == 1.f ? 1.f : 0.62f * lanes);
@@ -169,7 +178,7 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
             with_alpha(kMergedColour, 0.6f));
   }
   y += 6.f;
-  rows.push_back({"", "", "Accepted clips", y, y + kClipRowHeight, kClipColour, {}, 1});
+  rows.push_back({RowKind::kClips, "", "", "Accepted clips", y, y + kClipRowHeight, kClipColour, {}, 1});
   y += kClipRowHeight;
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -261,10 +270,19 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Row& row = rows[r];
     const float ry0 = origin.y + row.y0, ry1 = origin.y + row.y1;
-    anchor_rect(ui, row.method.empty() ? "row:clips" : "row:" + row.method + ":" + row.limb, ImVec2(map.x0, ry0),
-                ImVec2(map.x1, ry1));
+    const std::string key = row.kind == RowKind::kClips        ? "row:clips"
+                            : row.kind == RowKind::kBehaviours ? "row:behaviours"
+                                                               : "row:" + row.method + ":" + row.limb;
+    anchor_rect(ui, key, ImVec2(map.x0, ry0), ImVec2(map.x1, ry1));
     if (mouse.y < ry0 || mouse.y > ry1 || mouse.x < map.x0) continue;
-    if (row.method.empty()) {
+    if (row.kind == RowKind::kBehaviours) {
+      for (std::size_t i = 0; i < behaviours.behaviours.size(); ++i) {
+        const Behaviour& b = behaviours.behaviours[i];
+        if (mouse.x >= seg_x(b.start_frame30) && mouse.x <= seg_x(b.end_frame30 + 1)) {
+          hit = {static_cast<int>(r), static_cast<int>(i), 0};
+        }
+      }
+    } else if (row.kind == RowKind::kClips) {
       for (std::size_t i = 0; i < doc.clips().size(); ++i) {
         const AcceptedClip& c = doc.clips()[i];
         const float a = seg_x(c.start_frame30), b = seg_x(c.end_frame30 + 1);
@@ -295,7 +313,12 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
     } else if (hit.row >= 0) {
       const Row& row = rows[static_cast<std::size_t>(hit.row)];
       EditorSelection s;
-      if (row.method.empty()) {
+      if (row.kind == RowKind::kBehaviours) {
+        const Behaviour& b = behaviours.behaviours[static_cast<std::size_t>(hit.index)];
+        s.kind = SelectionKind::kSpan;
+        s.span_start30 = b.start_frame30;
+        s.span_end30 = b.end_frame30;
+      } else if (row.kind == RowKind::kClips) {
         const AcceptedClip& c = doc.clips()[static_cast<std::size_t>(hit.index)];
         s.kind = SelectionKind::kClip;
         s.clip_id = c.id;
@@ -317,10 +340,11 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
       ui.drag_edge = 3;
     }
   }
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && hit.row >= 0) {
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && hit.row >= 0 &&
+      rows[static_cast<std::size_t>(hit.row)].kind != RowKind::kBehaviours) {
     const Row& row = rows[static_cast<std::size_t>(hit.row)];
     EditorSelection s;
-    if (row.method.empty()) {
+    if (row.kind == RowKind::kClips) {
       s.kind = SelectionKind::kClip;
       s.clip_id = doc.clips()[static_cast<std::size_t>(hit.index)].id;
     } else {
@@ -376,7 +400,16 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
                 IM_COL32(220, 220, 226, 255), row.label.c_str());
     dl->PopClipRect();
     dl->PushClipRect(ImVec2(map.x0, ry0), ImVec2(map.x1, ry1), true);
-    if (row.method.empty()) {
+    if (row.kind == RowKind::kBehaviours) {
+      for (const Behaviour& b : behaviours.behaviours) {
+        const ImVec2 a(seg_x(b.start_frame30) + 1.f, ry0 + 2.f), e(seg_x(b.end_frame30 + 1) - 1.f, ry1 - 2.f);
+        const bool is_sel = selected.valid && selected.proposal == nullptr && selected.clip == nullptr &&
+                            selected.start30 == b.start_frame30 && selected.end30 == b.end_frame30;
+        dl->AddRectFilled(a, e, with_alpha(behaviour_colour(b.type), 0.85f), 3.f);
+        if (is_sel) dl->AddRect(a, e, kSelectionColour, 3.f, 0, 2.f);
+        segment_label(dl, a, e, behaviour_label(b.type).c_str(), IM_COL32(16, 18, 22, 255));
+      }
+    } else if (row.kind == RowKind::kClips) {
       for (const AcceptedClip& c : doc.clips()) {
         int a30 = c.start_frame30, b30 = c.end_frame30;
         if (ui.drag_clip_id == c.id) {
@@ -386,7 +419,7 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
         const ImVec2 a(seg_x(a30), ry0 + 2.f), b(seg_x(b30 + 1), ry1 - 2.f);
         const bool is_sel = selected.clip == &c;
         anchor_rect(ui, "clip:" + std::to_string(c.id), a, b);
-        dl->AddRectFilled(a, b, with_alpha(kClipColour, is_sel ? 1.f : 0.8f), 4.f);
+        dl->AddRectFilled(a, b, with_alpha(type_colour(c.type, kClipColour), is_sel ? 1.f : 0.8f), 4.f);
         dl->AddRectFilled(ImVec2(a.x, a.y), ImVec2(a.x + 3.f, b.y), IM_COL32(255, 255, 255, 90), 2.f);
         dl->AddRectFilled(ImVec2(b.x - 3.f, a.y), ImVec2(b.x, b.y), IM_COL32(255, 255, 255, 90), 2.f);
         if (is_sel) dl->AddRect(a, b, kSelectionColour, 4.f, 0, 2.f);
@@ -407,7 +440,8 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
           const ImVec2 a(seg_x(s.start_frame30) + 1.f, ly0 + pad), b(seg_x(s.end_frame30 + 1) - 1.f, ly1 - pad);
           anchor_rect(ui, "seg:" + row.method + ":" + row.limb + ":" + std::to_string(i), a, b);
           const float alpha = 0.45f + 0.5f * static_cast<float>(std::clamp(s.confidence, 0.0, 1.0));
-          const ImU32 fill = rejected ? with_alpha(kRejectedColour, 0.5f) : with_alpha(row.colour, alpha);
+          const ImU32 fill =
+              rejected ? with_alpha(kRejectedColour, 0.5f) : with_alpha(type_colour(s.type, row.colour), alpha);
           dl->AddRectFilled(a, b, fill, 3.f);
           if (rejected) dl->AddLine(ImVec2(a.x, 0.5f * (a.y + b.y)), ImVec2(b.x, 0.5f * (a.y + b.y)), kMutedText);
           if (selected.proposal == &s) dl->AddRect(a, b, kSelectionColour, 3.f, 0, 2.f);
@@ -435,29 +469,49 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
   if (hovered && hit.row >= 0 && !active) {
     const Row& row = rows[static_cast<std::size_t>(hit.row)];
     int a30 = 0, b30 = 0;
-    std::string title;
-    double conf = 0.0;
-    if (row.method.empty()) {
+    std::string title, detail, hint;
+    if (row.kind == RowKind::kBehaviours) {
+      const Behaviour& b = behaviours.behaviours[static_cast<std::size_t>(hit.index)];
+      a30 = b.start_frame30;
+      b30 = b.end_frame30;
+      title = "behaviour " + behaviour_label(b.type) + "  (" + std::to_string(hit.index + 1) + " of " +
+              std::to_string(behaviours.behaviours.size()) + ")";
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "similarity to its type %.2f", b.type_similarity);
+      detail = buf;
+      hint = "one activity; the same letter = the same activity   A accepts it as a clip";
+    } else if (row.kind == RowKind::kClips) {
       const AcceptedClip& c = doc.clips()[static_cast<std::size_t>(hit.index)];
       a30 = c.start_frame30;
       b30 = c.end_frame30;
       title = c.name + "  (" + c.method + ", " + row_label(c.limb) + ")";
-      conf = c.confidence;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "confidence %.2f%s%s", c.confidence, c.type >= 0 ? "   type " : "",
+                    c.type >= 0 ? doc.type_name(c.type).c_str() : "");
+      detail = buf;
+      hint = "drag the edges to adjust; Delete removes";
     } else {
       const Segment& s = doc.proposals(row.method)->row(row.limb)->segments[static_cast<std::size_t>(hit.index)];
       a30 = s.start_frame30;
       b30 = s.end_frame30;
       title = row.method + "  " + row_label(row.limb) + "  #" + std::to_string(hit.index + 1);
-      conf = s.confidence;
+      char buf[160];
+      if (s.type >= 0) {
+        std::snprintf(buf, sizeof buf, "confidence %.2f   motion type %d (similarity %.2f)", s.confidence,
+                      s.type, s.type_similarity);
+      } else {
+        std::snprintf(buf, sizeof buf, "confidence %.2f", s.confidence);
+      }
+      detail = buf;
+      hint = "A accept   Shift+A accept all of its type   R reject   double-click plays";
     }
     ImGui::BeginTooltip();
     ImGui::TextUnformatted(title.c_str());
     ImGui::Text("%.2f - %.2f s  (%.2f s)   frames %d - %d", a30 / static_cast<double>(fps30),
                 b30 / static_cast<double>(fps30), (b30 - a30) / static_cast<double>(fps30),
                 take->native_frame(a30) + 1, take->native_frame(b30) + 1);
-    ImGui::Text("confidence %.2f", conf);
-    ImGui::TextDisabled(row.method.empty() ? "drag the edges to adjust; Delete removes"
-                                           : "A accept   R reject   double-click plays");
+    ImGui::TextUnformatted(detail.c_str());
+    ImGui::TextDisabled("%s", hint.c_str());
     ImGui::EndTooltip();
   }
 
@@ -472,6 +526,9 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
           ui.selection = s;
         }
       }
+      const int same_type = static_cast<int>(doc.proposals_of_type(sel.method, sel.limb, sel.index).size());
+      const std::string all = "Accept all of this type (" + std::to_string(same_type) + ")";
+      if (ImGui::MenuItem(all.c_str(), "Shift+A", false, same_type > 0)) panels::accept_all_of_type(doc, ui);
       if (ImGui::MenuItem("Reject", "R")) doc.reject_proposal(sel.method, sel.limb, sel.index);
       if (ImGui::MenuItem("Restore")) doc.unreject_proposal(sel.method, sel.limb, sel.index);
     } else if (sel.kind == SelectionKind::kClip) {
