@@ -79,6 +79,9 @@ expect_refusal "has no segment 9 (asked for by --accept)" "$take" --segments "$t
 expect_refusal "'x' is not a segment id" "$take" --segments "$tmp/good.json" --accept 1,x
 printf '{"format": "labanseg-state-machine", "version": 1, "initial": "a", "states": [{"name": "a", "clip": 5}], "transitions": []}' > "$tmp/sm.json"
 expect_refusal "sm.json: state 1 'a' plays clip 5, expected 0..2" "$take" --segments "$tmp/good.json" --state-machine "$tmp/sm.json"
+expect_refusal "--states is clips or types" "$take" --segments "$tmp/good.json" --states kinds
+expect_refusal "--order is sequence or random" "$take" --segments "$tmp/good.json" --states types --order shuffled
+expect_refusal "--states and --order do not apply" "$take" --segments "$tmp/good.json" --state-machine "$tmp/sm.json" --states types
 expect_refusal "missing.json" "$take" --segments "$tmp/missing.json"
 expect_refusal "--segments FILE.json is required" "$take"
 "$bin" export "$take" --segments "$tmp/good.json" --out "$tmp/x.gltf" 2> "$tmp/err"

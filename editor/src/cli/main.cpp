@@ -37,7 +37,8 @@ const Command kCommands[] = {
     {"effort", labanseg::cli::run_effort,
      "effort TAKE... [--model MODEL] [--start-frame A --end-frame B] [--arm auto|left|right] [--roles FILE.json] [--no-standardize] [--json]   Effort of whole takes or a frame range"},
     {"export", labanseg::cli::run_export,
-     "export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE] [--state-machine IN.json] [--sidecar OUT.json]\n"
+     "export TAKE --segments FILE.json [--accept all|non-overlapping|ID,...] [--names FILE] [--state-machine IN.json]\n"
+     "                   [--states clips|types [--order sequence|random]] [--sidecar OUT.json]\n"
      "                   [--asf FILE.asf] [--take NAME] --out FILE.glb   accepted segments as glTF clips + state machine (docs/export.md)"},
     {"batch", labanseg::cli::run_batch,
      "batch INPUT... --out DIR [--method M] [--params FILE] [--model MODEL] [--search pruned|dense] [--arm left|right|both] [--roles FILE.json]\n"
