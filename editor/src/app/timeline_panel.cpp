@@ -1,8 +1,8 @@
 // The timeline (Tracy-style rows over one time axis): a ruler in seconds and native frames,
 // the playhead, the take's behaviours (lettered by behaviour type), the current method's
 // proposal rows (right arm, left arm, both arms merged), the merged rows of the other methods
-// run so far, and the accepted clips. Proposals and clips are coloured by motion type (untyped
-// ones by row). Click selects (a behaviour: its span, which A accepts as a clip),
+// run so far, and the accepted clips. The current method's proposals and the clips are coloured
+// by motion type (untyped ones by row). Click selects (a behaviour: its span, which A accepts as a clip),
 // double-click plays, clip edges drag, the wheel zooms around the mouse, Shift+wheel or a
 // middle-drag pans.
 #include <algorithm>
@@ -440,8 +440,9 @@ void draw_timeline_panel(EditorDocument& doc, EditorUiState& ui) {
           const ImVec2 a(seg_x(s.start_frame30) + 1.f, ly0 + pad), b(seg_x(s.end_frame30 + 1) - 1.f, ly1 - pad);
           anchor_rect(ui, "seg:" + row.method + ":" + row.limb + ":" + std::to_string(i), a, b);
           const float alpha = 0.45f + 0.5f * static_cast<float>(std::clamp(s.confidence, 0.0, 1.0));
-          const ImU32 fill =
-              rejected ? with_alpha(kRejectedColour, 0.5f) : with_alpha(type_colour(s.type, row.colour), alpha);
+          // Types are numbered per method: only the current method's rows are coloured by them.
+          const ImU32 base = row.method == current ? type_colour(s.type, row.colour) : row.colour;
+          const ImU32 fill = rejected ? with_alpha(kRejectedColour, 0.5f) : with_alpha(base, alpha);
           dl->AddRectFilled(a, b, fill, 3.f);
           if (rejected) dl->AddLine(ImVec2(a.x, 0.5f * (a.y + b.y)), ImVec2(b.x, 0.5f * (a.y + b.y)), kMutedText);
           if (selected.proposal == &s) dl->AddRect(a, b, kSelectionColour, 3.f, 0, 2.f);
