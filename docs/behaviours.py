@@ -186,6 +186,13 @@ def write_report(a, jobs, work):
              "instance's Effort, not its type), cut at a distance in body units "
              "(`editor/include/labanseg/authoring/segmentation/motion_types.h`).")
     L.append("")
+    L.append("In the editor (`docs/editor.md`, \"Motion types and behaviours\"), proposals and clips are coloured by type, "
+             "a behaviours row runs above them, all proposals of a type are accepted at once, and the state machine "
+             "suggests one state per type whose clips are its variations; `docs/export.md` gives the glTF and "
+             "sidecar fields.")
+    L.append("")
+    L.append("![the editor on CMU 86_01: types coloured, behaviours row, one state per type](images/editor_types_86_01.png)")
+    L.append("")
     L.append("## Protocol")
     L.append("")
     L.append("- Behaviour settings: a grid of %d settings (%s) scored by frame accuracy on the %d Bandai chains of the "
