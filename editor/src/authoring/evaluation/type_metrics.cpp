@@ -133,7 +133,6 @@ TypePurity motion_type_purity(const std::vector<Segment>& segments, const BodyTr
   if (!(tracks.native_fps > 0.0)) return out;
   const double to_native = tracks.native_fps / tracks.fps;
   std::map<int, std::map<std::string, int>> count;  // type -> label -> segments
-  std::vector<std::pair<int, std::string>> labelled;
   for (const Segment& s : segments) {
     if (s.type < 0) continue;
     const double a = s.start_frame30 * to_native, b = s.end_frame30 * to_native;
@@ -145,7 +144,7 @@ TypePurity motion_type_purity(const std::vector<Segment>& segments, const BodyTr
     }
     if (best == nullptr) continue;
     ++count[s.type][best->label];
-    labelled.push_back({s.type, best->label});
+    ++out.segments;
   }
   std::map<std::string, int> labels;
   for (const auto& [type, by_label] : count) {
@@ -153,7 +152,6 @@ TypePurity motion_type_purity(const std::vector<Segment>& segments, const BodyTr
     for (const auto& [label, n] : by_label) top = std::max(top, n), labels[label] += n;
     out.pure += top;
   }
-  out.segments = static_cast<int>(labelled.size());
   out.types = static_cast<int>(count.size());
   out.labels = static_cast<int>(labels.size());
   return out;
