@@ -35,15 +35,16 @@ std::vector<int> held_frames(const BodyTracks& tracks) {
   return held;
 }
 
-double distance(const PoseDescriptors& d, int a, int b) {
+
+}  // namespace
+
+double descriptor_distance(const PoseDescriptors& d, int a, int b) {
   const float* x = &d.values[static_cast<std::size_t>(a) * static_cast<std::size_t>(d.dimension)];
   const float* y = &d.values[static_cast<std::size_t>(b) * static_cast<std::size_t>(d.dimension)];
   double sum = 0.0;
   for (int k = 0; k < d.dimension; ++k) sum += double(x[k] - y[k]) * double(x[k] - y[k]);
   return std::sqrt(sum);
 }
-
-}  // namespace
 
 PoseDescriptors pose_descriptors(const BodyTracks& tracks) {
   const std::vector<JointRole> roles = descriptor_roles(tracks);
@@ -123,7 +124,7 @@ std::vector<double> activity_novelty(const PoseDescriptors& descriptors, int hal
   std::vector<double> sample;
   for (int f = 0; f < n; ++f) {
     for (int lag = 1; lag <= lags && f + lag < n; ++lag) {
-      at(f, lag) = distance(descriptors, f, f + lag);
+      at(f, lag) = descriptor_distance(descriptors, f, f + lag);
       if (f % 4 == 0) sample.push_back(at(f, lag));
     }
   }

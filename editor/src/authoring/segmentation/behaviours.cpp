@@ -23,7 +23,7 @@ double median_of(std::vector<double> v) {
 TypeClustering type_stretches(const PoseDescriptors& activity, const std::vector<int>& starts, int n,
                               const BehaviourOptions& options) {
   const int m = static_cast<int>(starts.size());
-  const int step = 3, dim = activity.dimension;
+  const int step = 3;
   std::vector<int> sample_frame, sample_stretch;
   for (int i = 0; i < m; ++i) {
     const int first = starts[static_cast<std::size_t>(i)];
@@ -32,11 +32,7 @@ TypeClustering type_stretches(const PoseDescriptors& activity, const std::vector
   }
   const std::size_t count = sample_frame.size();
   auto distance = [&](std::size_t a, std::size_t b) {
-    const float* x = &activity.values[static_cast<std::size_t>(sample_frame[a] * dim)];
-    const float* y = &activity.values[static_cast<std::size_t>(sample_frame[b] * dim)];
-    double sum = 0.0;
-    for (int k = 0; k < dim; ++k) sum += double(x[k] - y[k]) * double(x[k] - y[k]);
-    return std::sqrt(sum);
+    return descriptor_distance(activity, sample_frame[a], sample_frame[b]);
   };
   // nearest[a][j]: sample a's nearest sample in stretch j (in its own stretch: at least a
   // window away in time, else infinity).
@@ -81,14 +77,6 @@ TypeClustering type_stretches(const PoseDescriptors& activity, const std::vector
     if (!within.empty()) clustering.merge_below = options.type_scale * median_of(within);
   }
   return cluster_types(d, m, clustering);
-}
-
-double descriptor_distance(const PoseDescriptors& d, int a, int b) {
-  const float* x = &d.values[static_cast<std::size_t>(a * d.dimension)];
-  const float* y = &d.values[static_cast<std::size_t>(b * d.dimension)];
-  double sum = 0.0;
-  for (int k = 0; k < d.dimension; ++k) sum += double(x[k] - y[k]) * double(x[k] - y[k]);
-  return std::sqrt(sum);
 }
 
 // Moves the boundary between `left` and `right` (neighbours of different types) within `reach`

@@ -25,6 +25,9 @@ struct PoseDescriptors {
 constexpr double kDescriptorVelocityS = 0.3;  // s: weight of velocity against position
 PoseDescriptors pose_descriptors(const BodyTracks& tracks);
 
+// Euclidean distance between the descriptors of frames a and b (units of the descriptors).
+double descriptor_distance(const PoseDescriptors& descriptors, int a, int b);
+
 // What the body repeats around each frame: the mean and the standard deviation of every
 // descriptor dimension over the `window_frames` frames centred on it (clipped at the take's
 // ends), so that a repeated oscillation (jumping jacks, waving) reads as one steady activity
