@@ -7,27 +7,34 @@
 namespace labanseg {
 namespace {
 
-// True for the velocity dimensions of pose_descriptors() (3 of every 6 per role): a type is the
-// shape of a motion, its speed is the instance's Effort (a sudden and a sustained punch are one
-// type), so the trajectories compare positions (and the pelvis's travel, which tells a walk).
-bool is_velocity(const PoseDescriptors& d, int j) { return j < d.dimension - 1 && (j % 6) >= 3; }
+// The dimensions of pose_descriptors() a trajectory compares: positions and the pelvis's travel
+// (which tells a walk), not the velocities (3 of every 6 per role). A type is the shape of a
+// motion; its speed is the instance's Effort (a sudden and a sustained punch are one type).
+std::vector<int> compared_dimensions(const PoseDescriptors& d) {
+  std::vector<int> out;
+  for (int j = 0; j < d.dimension; ++j) {
+    if (j == d.dimension - 1 || (j % 6) < 3) out.push_back(j);
+  }
+  return out;
+}
 
-// The segment's descriptors at `samples` evenly spaced frames from its first to its last
-// (linear interpolation), samples x dimension.
-std::vector<float> resampled(const PoseDescriptors& d, const Segment& s, int samples) {
-  const int dim = d.dimension;
+// The segment's compared dimensions at `samples` evenly spaced frames from its first to its
+// last (linear interpolation), samples x dims.size().
+std::vector<float> resampled(const PoseDescriptors& d, const std::vector<int>& dims, const Segment& s, int samples) {
+  const int width = static_cast<int>(dims.size());
   const int last_frame = d.frames() - 1;
-  std::vector<float> out(static_cast<std::size_t>(samples * dim));
+  std::vector<float> out(static_cast<std::size_t>(samples * width));
   const int a = std::clamp(s.start_frame30, 0, last_frame), b = std::clamp(s.end_frame30, 0, last_frame);
   for (int k = 0; k < samples; ++k) {
     const double t = samples > 1 ? a + (b - a) * static_cast<double>(k) / (samples - 1) : a;
     const int f0 = static_cast<int>(std::floor(t));
     const int f1 = std::min(f0 + 1, last_frame);
     const float u = static_cast<float>(t - f0);
-    const float* x0 = &d.values[static_cast<std::size_t>(f0 * dim)];
-    const float* x1 = &d.values[static_cast<std::size_t>(f1 * dim)];
-    for (int j = 0; j < dim; ++j) {
-      out[static_cast<std::size_t>(k * dim + j)] = is_velocity(d, j) ? 0.f : x0[j] + (x1[j] - x0[j]) * u;
+    const float* x0 = &d.values[static_cast<std::size_t>(f0 * d.dimension)];
+    const float* x1 = &d.values[static_cast<std::size_t>(f1 * d.dimension)];
+    for (int j = 0; j < width; ++j) {
+      const int dim = dims[static_cast<std::size_t>(j)];
+      out[static_cast<std::size_t>(k * width + j)] = x0[dim] + (x1[dim] - x0[dim]) * u;
     }
   }
   return out;
@@ -62,13 +69,14 @@ double dtw(const std::vector<float>& x, const std::vector<float>& y, int samples
 std::vector<double> segment_distances(const PoseDescriptors& descriptors, const std::vector<Segment>& segments,
                                       const MotionTypeOptions& options) {
   const int n = static_cast<int>(segments.size());
+  const std::vector<int> dims = compared_dimensions(descriptors);
   std::vector<std::vector<float>> trajectories;
-  for (const Segment& s : segments) trajectories.push_back(resampled(descriptors, s, options.samples));
+  for (const Segment& s : segments) trajectories.push_back(resampled(descriptors, dims, s, options.samples));
   std::vector<double> d(static_cast<std::size_t>(n * n), 0.0);
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const double v = dtw(trajectories[static_cast<std::size_t>(i)], trajectories[static_cast<std::size_t>(j)],
-                           options.samples, descriptors.dimension, options.band);
+                           options.samples, static_cast<int>(dims.size()), options.band);
       d[static_cast<std::size_t>(i * n + j)] = d[static_cast<std::size_t>(j * n + i)] = v;
     }
   }
