@@ -31,6 +31,11 @@ NO_LENGTH = ["w_length"]
 # parameters are not tuned unless freed). The start: peaks at half the take's largest novelty,
 # a behaviour worth one z-score.
 BEHAVIOURS = {"behaviour_fraction": 0.5, "behaviour_score": 1.0}
+# Whole behaviours (method_lma.cpp, behaviours.h): off in every other row. The start: a behaviour
+# in which the decoder chose nothing is one motion; the tuner tries -1 (off) and 1 from there.
+WHOLE_BEHAVIOURS = {"behaviour_motions": 0}
+# The start: a behaviour half of whose activity lies outside the decoder's motions is one motion.
+UNEXPLAINED_BEHAVIOURS = {"behaviour_unexplained": 0.5}
 VARIANTS = [
     ("lma_before", {}, ["--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
      "`lma` as it was before this benchmark (hand-chosen pair weights, absolute thresholds, 3.33 s cap)"),
@@ -45,6 +50,14 @@ VARIANTS = [
      ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(BEHAVIOURS)],
      "learned weights and behaviour candidates: the stretches between the take's activity changes (whole-body "
      "novelty peaks), one motion whatever their length"),
+    ("lma_whole_behaviours", WHOLE_BEHAVIOURS,
+     ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(WHOLE_BEHAVIOURS)],
+     "learned weights, and each behaviour of the take (`labanseg behaviours`) in which the decoder chose at most "
+     "`behaviour_motions` motions is one motion instead of them"),
+    ("lma_unexplained_behaviours", UNEXPLAINED_BEHAVIOURS,
+     ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(UNEXPLAINED_BEHAVIOURS)],
+     "learned weights, and each behaviour of the take whose active frames the decoder's motions leave unexplained "
+     "for at least the share `behaviour_unexplained` is one motion instead of them"),
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).

@@ -7,6 +7,7 @@
 
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/segmentation/activity_change.h"
+#include "labanseg/authoring/segmentation/behaviours.h"
 #include "labanseg/authoring/segmentation/interval_decoder.h"
 #include "labanseg/authoring/segmentation/limb_signals.h"
 #include "labanseg/authoring/segmentation/lma_segmenter.h"
@@ -160,12 +161,27 @@ class ScoredLmaMethod : public SegmentationMethod {
                               "much the weaker end's novelty peak exceeds any peak inside it)"};
     behaviour_score.tuned = false;
     specs.push_back(behaviour_score);
+    ParamSpec behaviour_motions{"behaviour_motions", -1.0, -1.0, 3.0, 1.0, "motions",
+                                "when >= 0: a behaviour of the take (behaviours.h) in which the decoder chose at most "
+                                "this many motions is itself one motion and replaces them (a repeated or long "
+                                "activity, a wave or a bow, kept whole); -1 = off"};
+    behaviour_motions.tuned = false;
+    specs.push_back(behaviour_motions);
+    ParamSpec behaviour_unexplained{"behaviour_unexplained", 0.0, 0.0, 1.0, 0.1, "of the behaviour's active frames",
+                                    "when > 0: a behaviour of the take whose active frames (some limb faster than "
+                                    "pruned_speed_threshold, the absolute one) lie outside the decoder's motions for at least this share "
+                                    "is itself one motion and replaces them (what the motions leave unexplained is "
+                                    "still the activity); 0 = off"};
+    behaviour_unexplained.tuned = false;
+    specs.push_back(behaviour_unexplained);
     return specs;
   }
 
   std::vector<Segment> segment(const SegmentationInput& input, const MethodParams& params) const override {
     const std::vector<LimbScore> limbs = score_limbs(input, params);
-    return decode(input, limbs, behaviour_candidates(input, params, limbs), params, nullptr);
+    std::vector<Segment> out = decode(input, limbs, behaviour_candidates(input, params, limbs), params, nullptr);
+    keep_behaviours_whole(input, params, limbs, out, nullptr);
+    return out;
   }
 
   std::vector<ScoredPair> candidate_pairs(const SegmentationInput& input,
@@ -183,7 +199,8 @@ class ScoredLmaMethod : public SegmentationMethod {
                                        std::vector<Segment>* segments) const {
     std::vector<LimbScore> limbs = score_limbs(input, params);
     std::vector<std::vector<Segment>> per_limb;
-    const std::vector<Segment> merged = decode(input, limbs, behaviour_candidates(input, params, limbs), params, &per_limb);
+    std::vector<Segment> merged = decode(input, limbs, behaviour_candidates(input, params, limbs), params, &per_limb);
+    keep_behaviours_whole(input, params, limbs, merged, &per_limb);
     if (segments != nullptr) *segments = merged;
     std::vector<LmaLimbAnalysis> out;
     for (std::size_t k = 0; k < limbs.size(); ++k) {
@@ -623,21 +640,45 @@ class ScoredLmaMethod : public SegmentationMethod {
   static constexpr int kBehaviourMinGapFrames = 60;     // 2 s: the closest two activity changes
   static constexpr int kBehaviourMaxFrames = 600;       // 20 s: the longest behaviour candidate
 
+  // A value computed from a take's frames only (cached_for_take).
+  template <typename T>
+  struct TakeEntry {
+    const BodyTracks* tracks = nullptr;
+    std::size_t frames = 0;
+    double fingerprint = 0.0;
+    std::shared_ptr<const T> value;
+  };
+
   // The take's novelty curve (cached per track: it depends on the frames only).
   std::shared_ptr<const std::vector<double>> novelty_for(const BodyTracks& tracks) const {
+    return cached_for_take(tracks, novelty_cache_, [&tracks] {
+      return activity_novelty(pose_descriptors(tracks), kBehaviourHalfWidthFrames);
+    });
+  }
+
+  // The take's behaviours with their shipped options (cached per track, as the novelty).
+  std::shared_ptr<const BehaviourSegmentation> behaviours_for(const BodyTracks& tracks) const {
+    return cached_for_take(tracks, behaviour_cache_, [&tracks] { return find_behaviours(tracks); });
+  }
+
+  // What `compute` makes of `tracks`, kept in `cache` for the last kTakeEntries takes (the
+  // tuner segments the same takes many times); a take is known by its address, length and a
+  // fingerprint of its frames (a new take at a reused address differs in it).
+  template <typename T, typename Compute>
+  std::shared_ptr<const T> cached_for_take(const BodyTracks& tracks, std::vector<TakeEntry<T>>& cache,
+                                           Compute compute) const {
     double print = 0.0;
     for (std::size_t f = 0; f < tracks.body.size(); f += 97) {
       print += double(tracks.body[f][JointRole::kRightWrist].x) * 1.3 + double(tracks.body[f][JointRole::kHead].y);
     }
     std::lock_guard<std::mutex> lock(cache_mutex_);
-    for (const NoveltyEntry& e : novelty_cache_) {
-      if (e.tracks == &tracks && e.frames == tracks.body.size() && e.fingerprint == print) return e.novelty;
+    for (const TakeEntry<T>& e : cache) {
+      if (e.tracks == &tracks && e.frames == tracks.body.size() && e.fingerprint == print) return e.value;
     }
-    auto novelty = std::make_shared<const std::vector<double>>(
-        activity_novelty(pose_descriptors(tracks), kBehaviourHalfWidthFrames));
-    novelty_cache_.push_back({&tracks, tracks.body.size(), print, novelty});
-    if (novelty_cache_.size() > kNoveltyEntries) novelty_cache_.erase(novelty_cache_.begin());
-    return novelty;
+    auto value = std::make_shared<const T>(compute());
+    cache.push_back({&tracks, tracks.body.size(), print, value});
+    if (cache.size() > kTakeEntries) cache.erase(cache.begin());
+    return value;
   }
 
   // behaviour_fraction > 0 and decoder 1: every stretch from a boundary (the take's ends and its
@@ -660,8 +701,7 @@ class ScoredLmaMethod : public SegmentationMethod {
       return b == 0 || b + 1 == bounds.size() ? 1.0 : (*novelty)[static_cast<std::size_t>(bounds[b])] / top;
     };
     const LmaOptions options = limb_analysis_options(input, params, tracks);
-    std::vector<std::vector<double>> speeds;
-    for (const LimbScore& l : limbs) speeds.push_back(distal_speed(limb_frames(tracks, l.limb), 30.0, options.speed_sigma_s));
+    const std::vector<std::vector<double>> speeds = limb_speeds(tracks, limbs, options);
     const double gate = activity_gate(limbs, params);
     std::vector<BehaviourCandidate> out;
     for (std::size_t i = 0; i < bounds.size(); ++i) {
@@ -671,12 +711,8 @@ class ScoredLmaMethod : public SegmentationMethod {
         const int first = bounds[i], last = bounds[j];
         if (last - first + 1 > kBehaviourMaxFrames) break;
         if (last - first + 1 < kMinSegmentFrames || overlaps_gap(first, last, options.gaps)) continue;
-        std::size_t carrier = 0;
-        double carrier_peak = -1.0;
-        for (std::size_t k = 0; k < speeds.size(); ++k) {
-          const double peak = *std::max_element(speeds[k].begin() + first, speeds[k].begin() + last + 1);
-          if (peak > carrier_peak) carrier = k, carrier_peak = peak;
-        }
+        double carrier_peak = 0.0;
+        const std::size_t carrier = fastest_limb(speeds, first, last, carrier_peak);
         if (carrier_peak < gate) continue;
         BehaviourCandidate b;
         b.segment.start_frame30 = first;
@@ -689,6 +725,130 @@ class ScoredLmaMethod : public SegmentationMethod {
       }
     }
     return out;
+  }
+
+  // Each limb's end-effector speed per 30 Hz frame (body units/s), as the limb analysis smooths it.
+  static std::vector<std::vector<double>> limb_speeds(const BodyTracks& tracks, const std::vector<LimbScore>& limbs,
+                                                      const LmaOptions& options) {
+    std::vector<std::vector<double>> speeds;
+    for (const LimbScore& l : limbs) speeds.push_back(distal_speed(limb_frames(tracks, l.limb), 30.0, options.speed_sigma_s));
+    return speeds;
+  }
+
+  // The limb (index into `speeds`) whose end effector is fastest in frames [first, last], and
+  // that top speed.
+  static std::size_t fastest_limb(const std::vector<std::vector<double>>& speeds, int first, int last, double& top) {
+    std::size_t carrier = 0;
+    top = -1.0;
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      const double peak = *std::max_element(speeds[k].begin() + first, speeds[k].begin() + last + 1);
+      if (peak > top) carrier = k, top = peak;
+    }
+    return carrier;
+  }
+
+  // Share of the active frames of [first, last] (some limb faster than `rest_speed`) outside
+  // the segments `touching` (indices into `out`); 0 when no frame is active.
+  static double unexplained_share(const std::vector<std::vector<double>>& speeds, int first, int last,
+                                  double rest_speed, const std::vector<Segment>& out,
+                                  const std::vector<std::size_t>& touching) {
+    int active = 0, outside = 0;
+    for (int f = first; f <= last; ++f) {
+      bool moving = false;
+      for (const std::vector<double>& speed : speeds) moving = moving || speed[static_cast<std::size_t>(f)] > rest_speed;
+      if (!moving) continue;
+      ++active;
+      const bool explained = std::any_of(touching.begin(), touching.end(), [&](std::size_t i) {
+        return out[i].start_frame30 <= f && f <= out[i].end_frame30;
+      });
+      if (!explained) ++outside;
+    }
+    return active == 0 ? 0.0 : static_cast<double>(outside) / active;
+  }
+
+  // Each behaviour of the take (behaviours.h, its shipped options) that the decoder's motions
+  // touch at most behaviour_motions times (when >= 0), or whose active frames they leave
+  // unexplained for at least the share behaviour_unexplained (when > 0), becomes one motion of
+  // the limb moving most in it, replacing those motions, when that limb passes the activity
+  // gate and the behaviour crosses no long gap. An activity the pair candidates cannot hold
+  // whole (a bow longer than max_length_s, a wave of many strokes, or one the decoder chose
+  // nothing in) is then one motion; a behaviour of separate motions with rests between keeps
+  // them. The motion's confidence is how much its weaker end stands out on the novelty curve
+  // (the take's ends: 1).
+  void keep_behaviours_whole(const SegmentationInput& input, const MethodParams& params,
+                             const std::vector<LimbScore>& limbs, std::vector<Segment>& out,
+                             std::vector<std::vector<Segment>>* per_limb) const {
+    const double most = param(params, "behaviour_motions");
+    const double unexplained = param(params, "behaviour_unexplained");
+    if ((most < 0.0 && unexplained <= 0.0) || limbs.empty()) return;
+    const BodyTracks& tracks = require_tracks(input, name());
+    const std::shared_ptr<const BehaviourSegmentation> found = behaviours_for(tracks);
+    if (found->behaviours.empty()) return;
+    const LmaOptions options = limb_analysis_options(input, params, tracks);
+    const std::vector<std::vector<double>> speeds = limb_speeds(tracks, limbs, options);
+    const double gate = activity_gate(limbs, params);
+    const int last_frame = tracks.frame_count() - 1;
+    const double top = found->novelty.empty() ? 0.0 : *std::max_element(found->novelty.begin(), found->novelty.end());
+    auto stands_out = [&](int frame) {
+      if (frame <= 0 || frame >= last_frame || top <= 0.0) return 1.0;
+      return std::clamp(found->novelty[static_cast<std::size_t>(frame)] / top, 0.0, 1.0);
+    };
+    std::vector<bool> replaced(out.size(), false);
+    std::vector<Segment> whole;
+    for (const Behaviour& b : found->behaviours) {
+      const int first = b.start_frame30, last = std::min(b.end_frame30, last_frame);
+      if (last - first + 1 < kMinSegmentFrames || overlaps_gap(first, last, options.gaps)) continue;
+      std::vector<std::size_t> touching;
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        if (out[i].start_frame30 <= last && out[i].end_frame30 >= first) touching.push_back(i);
+      }
+      const bool few_motions = most >= 0.0 && static_cast<double>(touching.size()) <= most;
+      if (!few_motions && (unexplained <= 0.0 || unexplained_share(speeds, first, last, options.pruned_speed_threshold,
+                                                                   out, touching) < unexplained)) {
+        continue;
+      }
+      double carrier_peak = 0.0;
+      const std::size_t carrier = fastest_limb(speeds, first, last, carrier_peak);
+      if (carrier_peak < gate) continue;  // nothing moves in it: a hold, not a motion
+      Segment motion;
+      motion.start_frame30 = first;
+      motion.end_frame30 = last;
+      motion.limb = limb_name(limbs[carrier].limb);
+      motion.confidence = std::min(stands_out(first), stands_out(last + 1));
+      behaviour_effort(input, params, motion);
+      for (std::size_t i : touching) replaced[i] = true;
+      whole.push_back(motion);
+    }
+    if (whole.empty()) return;
+    std::vector<Segment> kept;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (!replaced[i]) kept.push_back(std::move(out[i]));
+      else if (per_limb != nullptr) {
+        for (std::vector<Segment>& row : *per_limb) {
+          row.erase(std::remove_if(row.begin(), row.end(), [&](const Segment& s) {
+            return s.limb == out[i].limb && s.start_frame30 == out[i].start_frame30 && s.end_frame30 == out[i].end_frame30;
+          }), row.end());
+        }
+      }
+    }
+    for (const Segment& motion : whole) {
+      kept.push_back(motion);
+      if (per_limb == nullptr) continue;
+      for (std::size_t k = 0; k < limbs.size() && k < per_limb->size(); ++k) {
+        if (limb_name(limbs[k].limb) == motion.limb) (*per_limb)[k].push_back(motion);
+      }
+    }
+    sort_by_span(kept);
+    if (per_limb != nullptr) {
+      for (std::vector<Segment>& row : *per_limb) sort_by_span(row);
+    }
+    out = std::move(kept);
+  }
+
+  static void sort_by_span(std::vector<Segment>& segments) {
+    std::sort(segments.begin(), segments.end(), [](const Segment& a, const Segment& b) {
+      return a.start_frame30 != b.start_frame30 ? a.start_frame30 < b.start_frame30 : a.end_frame30 < b.end_frame30;
+    });
   }
 
   // The Effort of a behaviour segment: the shift ensemble of its limb over the whole stretch.
@@ -711,14 +871,9 @@ class ScoredLmaMethod : public SegmentationMethod {
     }
   }
 
-  struct NoveltyEntry {
-    const BodyTracks* tracks = nullptr;
-    std::size_t frames = 0;
-    double fingerprint = 0.0;
-    std::shared_ptr<const std::vector<double>> novelty;
-  };
-  static constexpr std::size_t kNoveltyEntries = 64;  // the tuner's suite: 28 takes
-  mutable std::vector<NoveltyEntry> novelty_cache_;
+  static constexpr std::size_t kTakeEntries = 64;  // the tuner's suite: 28 takes
+  mutable std::vector<TakeEntry<std::vector<double>>> novelty_cache_;
+  mutable std::vector<TakeEntry<BehaviourSegmentation>> behaviour_cache_;
 
   mutable std::mutex cache_mutex_;
   mutable std::vector<CacheEntry> cache_;
@@ -798,9 +953,7 @@ class ScoredLmaMethod : public SegmentationMethod {
       }
       out = merge_limb_segments(per_limb, param(params, "merge_threshold_s"), 30.0);
     }
-    std::sort(out.begin(), out.end(), [](const Segment& a, const Segment& b) {
-      return a.start_frame30 != b.start_frame30 ? a.start_frame30 < b.start_frame30 : a.end_frame30 < b.end_frame30;
-    });
+    sort_by_span(out);
     if (per_limb_out != nullptr) *per_limb_out = std::move(per_limb);
     return out;
   }
