@@ -61,7 +61,7 @@ VARIANTS = [
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).
-LMA_ROW = os.environ.get("LMA_ROW", "lma_learned_weights")
+LMA_ROW = os.environ.get("LMA_ROW", "lma_unexplained_behaviours")
 
 TOLERANCE_S = 0.5
 START = time.time()

@@ -30,7 +30,7 @@ print(f"| {a} | {d} | {label} | {m.group(1)} | {m.group(2)} ({m.group(3)}x) | {m
 ' "$a" "$d" "$label"
 }
 for a in 0 12 20; do
-  for d in 3 6 10; do
+  for d in 3 4 6 10; do
     row "$a" "$d" "CMU 86_01 (shipped model)" "$DATA/cmu86/86_01.amc" --truth "$DATA/cmu86/86_01.motions.csv" --model assets/models/effort.lsm
     row "$a" "$d" "CMU 13_29 (shipped model)" "$DATA/cmu13/13_29.amc" --model assets/models/effort.lsm
     for source in bandai perform cmu86; do

@@ -187,13 +187,13 @@ TEST_CASE("plugin: versions, names and the last error are plain C data") {
   CHECK(o.limbs == 0);  // arms and legs when the legs are mapped, else the arms
   CHECK(o.limb_streams == 1);
   CHECK(o.body_stream == 1);
-  CHECK(o.commit_delay_frames == 3);
+  CHECK(o.commit_delay_frames == 4);
   CHECK(o.effort_window_frames == 20);
   CHECK(o.effort_after_frames == 0);
   CHECK(o.ranges_per_second == 9600.0);
   CHECK(o.event_capacity == 64);
   CHECK(o.pruned_speed_threshold == doctest::Approx(0.75));
-  CHECK(o.select_threshold == doctest::Approx(0.5));
+  CHECK(o.select_threshold == doctest::Approx(-0.25));
   CHECK(o.min_peak_speed == doctest::Approx(2.0));
   CHECK(o.length_prior_s == doctest::Approx(1.5));
   CHECK(o.max_gap_s == doctest::Approx(0.5));
@@ -577,7 +577,7 @@ TEST_CASE("plugin: a stream keeps its model and skeleton; streams on threads mat
   CHECK(same(reference, stream_frames(alone, 0, frames, true)));
   double latency = 0;
   REQUIRE(labanseg_stream_minimum_latency_s(alone, &latency) == LABANSEG_OK);
-  CHECK(latency == doctest::Approx(10.0 / 30.0));  // 7 frames of lag + 3 of commit delay
+  CHECK(latency == doctest::Approx(11.0 / 30.0));  // 7 frames of lag + 4 of commit delay
   for (labanseg_stream s : {alone, a, b}) CHECK(labanseg_stream_free(s) == LABANSEG_OK);
 }
 

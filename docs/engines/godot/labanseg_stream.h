@@ -7,7 +7,7 @@
 //           if e.stream == "body" and e.kind == "ended":   # final: act on it
 //               print(e.motion, e.limb, e.start_s, e.end_s, e.elements, e.confidence)
 // Each motion gets "started" (provisional), then one "ended" (final span and Effort) or
-// "cancelled" (retracts the started), sharing e.motion; "ended" comes ~0.33 s after the motion.
+// "cancelled" (retracts the started), sharing e.motion; "ended" comes ~0.37 s after the motion.
 #pragma once
 
 #include <godot_cpp/classes/ref_counted.hpp>

@@ -1,7 +1,7 @@
 // LabansegComponent.h — an Unreal actor component that streams a skeletal mesh's bone world
 // positions to liblabanseg each tick and broadcasts the segment events. NOT BUILT HERE.
 // OnMotion fires once per motion the body stream decided (its `ended` event: final span and
-// Effort, ~0.33 s after the motion ends); OnMotionStarted (provisional) and OnMotionCancelled
+// Effort, ~0.37 s after the motion ends); OnMotionStarted (provisional) and OnMotionCancelled
 // (retracts that start) carry the same MotionId, for cues that may be withdrawn.
 // Game module Build.cs: PublicDependencyModuleNames.AddRange(new[] {"Core", "CoreUObject",
 // "Engine", "Labanseg"}).

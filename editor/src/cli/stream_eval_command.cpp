@@ -28,8 +28,9 @@ void print_take(const StreamTakeFigures& f) {
               f.offline_segments > 0 ? static_cast<double>(f.ended) / f.offline_segments : 0.0, share, f.body_overlaps,
               f.limb_overlaps, f.started, f.cancelled, quantile_of(f.latencies_s, 0.5), quantile_of(f.latencies_s, 0.95));
   if (f.has_truth) {
-    std::printf("  similarity offline %.1f stream %.1f (%d spans)", f.offline_counts.similarity(),
-                f.stream_counts.similarity(), f.truth_spans);
+    std::printf("  similarity offline %.1f stream %.1f (%d spans; offline with whole behaviours %.1f)",
+                f.offline_counts.similarity(), f.stream_counts.similarity(), f.truth_spans,
+                f.offline_whole_counts.similarity());
   }
   std::printf("\n");
 }
@@ -67,11 +68,11 @@ int run_stream_eval(int argc, char** argv) {
     for (const std::string& path : args.positional()) takes.push_back(load_eval_take(path, args.value("--truth", "")));
   }
   std::printf("stream: commit delay %d frames, Effort windows %d before / %d after, ranges per second %.0f; offline: lma "
-              "with the same parameters\n",
+              "with the same parameters, at its motion level (behaviours not kept whole)\n",
               options.commit_delay_frames, options.effort_window_frames, options.effort_after_frames,
               options.ranges_per_second);
   int offline = 0, ended = 0, matched = 0, overlaps = 0, spans = 0;
-  double sim_offline = 0.0, sim_stream = 0.0;
+  double sim_offline = 0.0, sim_stream = 0.0, sim_whole = 0.0;
   std::vector<double> latencies;
   for (const EvalTake& t : takes) {
     StreamOptions take_options = options;
@@ -100,13 +101,17 @@ int run_stream_eval(int argc, char** argv) {
       spans += f.truth_spans;
       sim_offline += f.offline_counts.similarity();
       sim_stream += f.stream_counts.similarity();
+      sim_whole += f.offline_whole_counts.similarity();
     }
   }
   std::printf("total: offline %d, ended %d (%.2fx), matched %.1f %%, overlaps %d, latency median %.2f s p95 %.2f s",
               offline, ended, offline > 0 ? static_cast<double>(ended) / offline : 0.0,
               offline > 0 ? 100.0 * matched / offline : 100.0, overlaps, quantile_of(latencies, 0.5),
               quantile_of(latencies, 0.95));
-  if (spans > 0) std::printf(", similarity offline %.1f stream %.1f (%d spans)", sim_offline, sim_stream, spans);
+  if (spans > 0) {
+    std::printf(", similarity offline %.1f stream %.1f (%d spans; offline with whole behaviours %.1f)", sim_offline,
+                sim_stream, spans, sim_whole);
+  }
   std::printf("\n");
   return 0;
 }

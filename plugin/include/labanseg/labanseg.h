@@ -214,7 +214,7 @@ typedef struct labanseg_stream_options {
                                     arms; 2: the arms; 4: arms and legs (leg roles must be mapped) */
   int32_t limb_streams;          /* 1 (default): per-limb decoders (LABANSEG_STREAM_LIMB events) */
   int32_t body_stream;           /* 1 (default): the body decoder (LABANSEG_STREAM_BODY events) */
-  int32_t commit_delay_frames;   /* ENDED waits for candidates ending this much later (3) */
+  int32_t commit_delay_frames;   /* ENDED waits for candidates ending this much later (4) */
   int32_t effort_window_frames;  /* Effort window around each boundary, 0 = terms off (20) */
   int32_t effort_after_frames;   /* frames of that window after a boundary; delays scores (0) */
   int32_t event_capacity;        /* events kept between polls, oldest dropped (64) */
@@ -222,7 +222,7 @@ typedef struct labanseg_stream_options {
   int32_t confidence_window;     /* recent candidates an ENDED's confidence ranks against (2048) */
   double pruned_speed_threshold; /* body units/s; speed minima below it are boundaries (0.75) */
   double speed_sigma_s;          /* smoothing of that speed, seconds (0.05) */
-  double select_threshold;       /* pair score a segment must pass, score units (0.5) */
+  double select_threshold;       /* pair score a segment must pass, score units (-0.25) */
   double min_peak_speed;         /* body units/s a limb must reach inside a segment (2) */
   double length_prior_s;         /* the typical motion length of the length term, s (1.5) */
   double max_gap_s;              /* a longer timestamp gap ends the stream (0.5 s) */
@@ -341,8 +341,8 @@ LABANSEG_API labanseg_status labanseg_stream_stats_get(labanseg_stream stream,
                                                        size_t stats_size);
 /* The fixed part of an ENDED event's latency, seconds: max(Rs + 2, s + 2 + effort_after_frames)
  * + commit_delay_frames 30 Hz frames after the motion's end (Rs the speed smoothing radius, s the
- * model's max shift), plus up to one input frame: 10 frames (0.33 s) at the defaults with the
- * shipped model (7 frames of feature lag + 3 of commit delay). */
+ * model's max shift), plus up to one input frame: 11 frames (0.37 s) at the defaults with the
+ * shipped model (7 frames of feature lag + 4 of commit delay). */
 LABANSEG_API labanseg_status labanseg_stream_minimum_latency_s(labanseg_stream stream, double* out);
 LABANSEG_API labanseg_status labanseg_stream_free(labanseg_stream stream);
 

@@ -11,6 +11,7 @@
 #include "labanseg/authoring/effort/effort_model_builder.h"
 #include "labanseg/authoring/evaluation/evaluation.h"
 #include "labanseg/authoring/segmentation/activity_change.h"
+#include "labanseg/authoring/segmentation/behaviours.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "test_data.h"
 
@@ -121,10 +122,11 @@ TEST_CASE("lma: behaviour candidates join the decoder as whole stretches between
   input.effort_model = &*default_model;
   input.threads = 2;
   const auto lma = make_method("lma");
-  const std::vector<Segment> off = lma->segment(input, resolve_params(*lma, {}));
+  // The motion level (whole behaviours off): pair candidates only.
+  const std::vector<Segment> off = lma->segment(input, resolve_params(*lma, {{"behaviour_unexplained", 0.0}}));
   // Worth far more than any pair: the decoder takes behaviours wherever the gate lets it.
-  const std::vector<Segment> on =
-      lma->segment(input, resolve_params(*lma, {{"behaviour_fraction", 0.5}, {"behaviour_score", 6.0}}));
+  const std::vector<Segment> on = lma->segment(
+      input, resolve_params(*lma, {{"behaviour_fraction", 0.5}, {"behaviour_score", 6.0}, {"behaviour_unexplained", 0.0}}));
   const std::vector<int> peaks = novelty_peaks(activity_novelty(pose_descriptors(take.tracks), 30), 0.5, 60);
   const int last = take.tracks.frame_count() - 1;
   auto at_change = [&](int f) {
@@ -144,4 +146,89 @@ TEST_CASE("lma: behaviour candidates join the decoder as whole stretches between
                     << long_ones << " longer than 3.33 s); " << peaks.size() << " activity changes");
   CHECK(long_ones >= 2);
   for (const Segment& s : off) CHECK(s.end_frame30 - s.start_frame30 + 1 <= 100);
+}
+
+TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly unexplained, becomes one motion instead") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::optional<EffortModel> default_model = load_default_model();
+  if (!default_model) return;
+  const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
+  SegmentationInput input;
+  input.take = &take.take;
+  input.tracks = &take.tracks;
+  input.effort_model = &*default_model;
+  input.threads = 2;
+  const auto lma = make_method("lma");
+  const std::vector<Segment> motions =
+      lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", 0.0}}));
+  const std::vector<Behaviour> behaviours = find_behaviours(take.tracks).behaviours;
+  REQUIRE(behaviours.size() >= 5);  // walk, jump, walk, punch, walk, kick, punch (docs/behaviours.md)
+  auto touches = [](const Segment& s, const Behaviour& b) {
+    return s.start_frame30 <= b.end_frame30 && s.end_frame30 >= b.start_frame30;
+  };
+  auto same_span = [](const Segment& a, const Segment& b) {
+    return a.start_frame30 == b.start_frame30 && a.end_frame30 == b.end_frame30 && a.limb == b.limb;
+  };
+  for (int most = 0; most <= 2; ++most) {
+    CAPTURE(most);
+    const std::vector<Segment> out =
+        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", most}, {"behaviour_unexplained", 0.0}}));
+    int whole = 0;
+    for (const Behaviour& b : behaviours) {
+      const auto is_b = [&](const Segment& s) { return s.start_frame30 == b.start_frame30 && s.end_frame30 == b.end_frame30; };
+      const bool kept_whole = std::any_of(out.begin(), out.end(), is_b);
+      int touching = 0;
+      for (const Segment& m : motions) {
+        if (!touches(m, b)) continue;
+        ++touching;
+        // A behaviour kept whole replaces every motion it touches.
+        if (kept_whole) CHECK(std::none_of(out.begin(), out.end(), [&](const Segment& s) { return same_span(s, m); }));
+      }
+      if (touching > most) CHECK_FALSE(kept_whole);  // several motions in it: they stay
+      if (kept_whole) {
+        ++whole;
+        const Segment& s = *std::find_if(out.begin(), out.end(), is_b);
+        CHECK(s.has_effort);
+        CHECK(s.confidence >= 0.0);
+        CHECK(s.confidence <= 1.0);
+      }
+    }
+    // The rest are the decoder's motions, and nothing overlaps.
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (i > 0) CHECK(out[i].start_frame30 >= out[i - 1].end_frame30);
+      const bool a_behaviour = std::any_of(behaviours.begin(), behaviours.end(), [&](const Behaviour& b) {
+        return out[i].start_frame30 == b.start_frame30 && out[i].end_frame30 == b.end_frame30;
+      });
+      const bool a_motion = std::any_of(motions.begin(), motions.end(), [&](const Segment& m) { return same_span(m, out[i]); });
+      CHECK((a_behaviour || a_motion));
+    }
+    MESSAGE("86_01, behaviour_motions " << most << ": " << whole << " of " << behaviours.size()
+                                         << " behaviours kept whole; " << out.size() << " segments (" << motions.size()
+                                         << " without)");
+    if (most >= 1) CHECK(whole >= 1);
+  }
+
+  // By the share of activity the motions leave unexplained: the behaviours kept whole at a share
+  // are kept at every lower one too, and the shipped default is one of these settings.
+  auto kept_whole = [&](double share) {
+    const std::vector<Segment> out =
+        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", share}}));
+    std::vector<int> starts;
+    for (const Behaviour& b : behaviours) {
+      if (std::any_of(out.begin(), out.end(), [&](const Segment& s) {
+            return s.start_frame30 == b.start_frame30 && s.end_frame30 == b.end_frame30;
+          })) {
+        starts.push_back(b.start_frame30);
+      }
+    }
+    return starts;
+  };
+  const std::vector<int> loose = kept_whole(0.2), strict = kept_whole(0.9);
+  for (int start : strict) CHECK(std::find(loose.begin(), loose.end(), start) != loose.end());
+  const double shipped = resolve_params(*lma, {}).at("behaviour_unexplained");
+  CHECK(shipped > 0.0);
+  MESSAGE("86_01: " << loose.size() << " behaviours kept whole at share 0.2, " << strict.size() << " at 0.9, "
+                    << kept_whole(shipped).size() << " at the shipped " << shipped);
+  CHECK(loose.size() >= kept_whole(shipped).size());
+  CHECK(kept_whole(shipped).size() >= 1);
 }

@@ -128,7 +128,8 @@ void check_exact(const std::string& path, const char* label) {
   const EffortModel model =
       random_model(limb_frames(aligned, Limb::kRightArm), EffortStandardization::kTrainingSet, 99);
   const SegmentationMethod& lma = *shared_method("lma");
-  const MethodParams params = resolve_params(lma, {});
+  // The motion level: whole behaviours are offline's alone (stream_evaluation.h).
+  const MethodParams params = lma_motion_level(resolve_params(lma, {}));
   const SegmentationInput input = input_of(take, aligned, model);
   const std::vector<Segment> offline = lma.segment(input, params);
   StreamOptions options = stream_options_for_lma(params);

@@ -437,8 +437,8 @@ TEST_CASE("stream segmenter: create() refuses what it cannot run, with one-line 
   CHECK(seg.roles().joint[static_cast<int>(JointRole::kHead)][0] == 0);
   CHECK(seg.roles().joint[static_cast<int>(JointRole::kRightWrist)][0] == 8);
   CHECK(seg.limb_count() == 4);  // the legs are mapped: arms and legs (StreamOptions::limbs = 0)
-  // max(Rs 5 + 2, s 5 + 2 + effort_after_frames 0) + commit_delay_frames 3 = 10 frames.
-  CHECK(seg.minimum_latency_frames() == 10);
+  // max(Rs 5 + 2, s 5 + 2 + effort_after_frames 0) + commit_delay_frames 4 = 11 frames.
+  CHECK(seg.minimum_latency_frames() == 11);
   options = {};
   options.effort_after_frames = options.effort_window_frames + 1;
   CHECK(StreamSegmenter::create(test_model(), skeleton(30), options, seg, &message) == Status::kInvalidArgument);

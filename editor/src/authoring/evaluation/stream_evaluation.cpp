@@ -57,6 +57,13 @@ StreamOptions stream_options_for_lma(const MethodParams& params) {
   return o;
 }
 
+MethodParams lma_motion_level(MethodParams params) {
+  params["behaviour_unexplained"] = 0.0;
+  params["behaviour_motions"] = -1.0;
+  params["behaviour_fraction"] = 0.0;
+  return params;
+}
+
 double quantile_of(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -84,8 +91,10 @@ StreamTakeFigures evaluate_stream_take(const EvalTake& take, const EffortModel& 
   input.take = &take.take;
   input.tracks = &take.tracks;
   input.effort_model = &model;
-  const std::vector<Segment> offline = lma->segment(input, params);
+  const std::vector<Segment> offline = lma->segment(input, lma_motion_level(params));
+  const std::vector<Segment> whole = lma->segment(input, params);
   fig.offline_segments = static_cast<int>(offline.size());
+  fig.offline_whole_segments = static_cast<int>(whole.size());
   for (const Segment& s : offline) fig.offline_spans.push_back({s.start_frame30, s.end_frame30});
 
   const StreamRun run = stream_take(take.take, model, options);
@@ -120,6 +129,7 @@ StreamTakeFigures evaluate_stream_take(const EvalTake& take, const EffortModel& 
     fig.truth_spans = static_cast<int>(take.truth.size());
     fig.offline_counts = score_segments(offline, take.truth, tolerance_s, take.tracks.fps);
     fig.stream_counts = score_segments(body, take.truth, tolerance_s, take.tracks.fps);
+    fig.offline_whole_counts = score_segments(whole, take.truth, tolerance_s, take.tracks.fps);
   }
   return fig;
 }

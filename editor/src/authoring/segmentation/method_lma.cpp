@@ -2,8 +2,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <tuple>
 
 #include "labanseg/authoring/io/input_error.h"
 #include "labanseg/authoring/segmentation/activity_change.h"
@@ -119,7 +122,7 @@ class ScoredLmaMethod : public SegmentationMethod {
                       "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"};
     decoder.tuned = false;
     specs.push_back(decoder);
-    specs.push_back({"select_threshold", 0.5, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
+    specs.push_back({"select_threshold", -0.25, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
                      "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
     // Default chosen on the throwing chain of an earlier report (issue 6): the smallest gate
     // at which its similarity stops improving (0 -> -3.5, 1 -> -1.0, 2, 3, 4 -> 0.0).
@@ -167,7 +170,9 @@ class ScoredLmaMethod : public SegmentationMethod {
                                 "activity, a wave or a bow, kept whole); -1 = off"};
     behaviour_motions.tuned = false;
     specs.push_back(behaviour_motions);
-    ParamSpec behaviour_unexplained{"behaviour_unexplained", 0.0, 0.0, 1.0, 0.1, "of the behaviour's active frames",
+    // The default is the benchmark's tuning on all sources (docs/benchmark.md, row
+    // lma_unexplained_behaviours); tuned only when freed, as the other behaviour options.
+    ParamSpec behaviour_unexplained{"behaviour_unexplained", 0.4, 0.0, 1.0, 0.1, "of the behaviour's active frames",
                                     "when > 0: a behaviour of the take whose active frames (some limb faster than "
                                     "pruned_speed_threshold, the absolute one) lie outside the decoder's motions for at least this share "
                                     "is itself one motion and replaces them (what the motions leave unexplained is "
@@ -815,7 +820,7 @@ class ScoredLmaMethod : public SegmentationMethod {
       motion.end_frame30 = last;
       motion.limb = limb_name(limbs[carrier].limb);
       motion.confidence = std::min(stands_out(first), stands_out(last + 1));
-      behaviour_effort(input, params, motion);
+      behaviour_effort(input, motion);
       for (std::size_t i : touching) replaced[i] = true;
       whole.push_back(motion);
     }
@@ -851,29 +856,56 @@ class ScoredLmaMethod : public SegmentationMethod {
     });
   }
 
-  // The Effort of a behaviour segment: the shift ensemble of its limb over the whole stretch.
-  static void behaviour_effort(const SegmentationInput& input, const MethodParams& params, Segment& segment) {
+  // The Effort of stretches of a take, by model, limb and span: a behaviour's span and limb are
+  // the same whatever the decoder's parameters, and the editor re-segments on every slider move.
+  struct StretchEfforts {
+    using Key = std::tuple<const EffortModel*, std::string, int, int>;  // model, limb, first, last
+    mutable std::mutex mutex;
+    mutable std::map<Key, std::optional<std::array<float, kEffortOutputCount>>> by_span;  // nullopt: too short
+    StretchEfforts() = default;
+    StretchEfforts(StretchEfforts&& fresh) noexcept : by_span(std::move(fresh.by_span)) {}  // for cached_for_take
+  };
+
+  // The Effort of a behaviour segment: the shift ensemble of its limb over the whole stretch
+  // (kept per take: stretch_efforts_).
+  void behaviour_effort(const SegmentationInput& input, Segment& segment) const {
     const BodyTracks& tracks = *input.tracks;
-    for (Limb limb : selected_limbs(tracks, param(params, "limbs"), param(params, "arm"))) {
+    const std::shared_ptr<const StretchEfforts> known =
+        cached_for_take(tracks, stretch_efforts_, [] { return StretchEfforts{}; });
+    const StretchEfforts::Key key{input.effort_model, segment.limb, segment.start_frame30, segment.end_frame30};
+    std::lock_guard<std::mutex> lock(known->mutex);
+    auto it = known->by_span.find(key);
+    if (it == known->by_span.end()) it = known->by_span.emplace(key, stretch_effort(input, segment)).first;
+    if (!it->second) return;  // too short for the ensemble's shifts: the segment keeps no Effort
+    segment.has_effort = true;
+    segment.effort = *it->second;
+  }
+
+  static std::optional<std::array<float, kEffortOutputCount>> stretch_effort(const SegmentationInput& input,
+                                                                             const Segment& segment) {
+    for (int l = 0; l < kLimbCount; ++l) {
+      const Limb limb = static_cast<Limb>(l);
       if (limb_name(limb) != segment.limb) continue;
-      const std::vector<LimbFrame> frames = limb_frames(tracks, limb);
+      const std::vector<LimbFrame> frames = limb_frames(*input.tracks, limb);
       FeatureBank bank;
       prepare_limb_bank(*input.effort_model, frames, bank);
       const CandidateSpan span{segment.start_frame30, segment.end_frame30};
       EnsembleOptions eo;
       EnsembleResult r;
       if (evaluate_shift_ensemble(*input.effort_model, bank, Span<const CandidateSpan>(&span, 1), eo, r) != Status::kOk) {
-        return;  // too short for the ensemble's shifts: the segment keeps no Effort
+        return std::nullopt;
       }
-      segment.has_effort = true;
-      std::copy(r.mean_outputs.begin(), r.mean_outputs.begin() + kEffortOutputCount, segment.effort.begin());
-      return;
+      std::array<float, kEffortOutputCount> effort{};
+      std::copy(r.mean_outputs.begin(), r.mean_outputs.begin() + kEffortOutputCount, effort.begin());
+      return effort;
     }
+    return std::nullopt;
   }
 
   static constexpr std::size_t kTakeEntries = 64;  // the tuner's suite: 28 takes
   mutable std::vector<TakeEntry<std::vector<double>>> novelty_cache_;
   mutable std::vector<TakeEntry<BehaviourSegmentation>> behaviour_cache_;
+  mutable std::vector<TakeEntry<StretchEfforts>> stretch_efforts_;
 
   mutable std::mutex cache_mutex_;
   mutable std::vector<CacheEntry> cache_;
@@ -923,7 +955,7 @@ class ScoredLmaMethod : public SegmentationMethod {
         const std::size_t chosen = static_cast<std::size_t>(i);
         if (chosen >= pairs) {
           Segment b = behaviours[chosen - pairs].segment;
-          behaviour_effort(input, params, b);
+          behaviour_effort(input, b);
           out.push_back(b);
           for (std::size_t k = 0; k < limbs.size(); ++k) {
             if (limb_name(limbs[k].limb) == b.limb) per_limb[k].push_back(b);

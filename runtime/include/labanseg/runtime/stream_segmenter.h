@@ -31,7 +31,7 @@
 //
 // Latency. A candidate ending at b is scored max(Rs + 2, s + 2 + A) 30 Hz frames after b (Rs =
 // the speed smoothing radius, 5 at 0.05 s; s = the model's max shift, 5 for the shipped model;
-// A = effort_after_frames, 0), and committed commit_delay_frames later: 10 frames (0.33 s) at
+// A = effort_after_frames, 0), and committed commit_delay_frames later: 11 frames (0.37 s) at
 // the defaults, plus up to one input frame and the wait in the work queue
 // (minimum_latency_frames() gives the fixed part). Differences from offline, in docs/runtime.md:
 //  - the terms' mean and spread are running estimates over the candidates seen so far, not
@@ -40,7 +40,9 @@
 //  - the body scale is the median over the first scale_frames frames, not the whole take;
 //  - per-group models are standardised with a running estimate over the candidates seen so far
 //    (StreamStandardization::kRunning), offline over the whole take's candidates;
-//  - confidence ranks a segment's score among the last confidence_window candidates', not the take's.
+//  - confidence ranks a segment's score among the last confidence_window candidates', not the take's;
+//  - the stream decides motions only: offline `lma` also keeps behaviours whole
+//    (behaviour_unexplained), which are known only seconds after they end.
 //
 // Robustness (counted in StreamStats, never a crash or a NaN event): a frame with a NaN,
 // infinite or absurd (> 1e6) coordinate in a mapped joint holds the last good pose; a repeated
@@ -108,7 +110,7 @@ struct StreamOptions {
   // measures the trade).
   int effort_window_frames = 20;
   int effort_after_frames = 0;
-  double select_threshold = 0.5;           // score units
+  double select_threshold = -0.25;         // score units
   double min_peak_speed = 2.0;             // body units/s
   double length_prior_s = 1.5;             // the length term's typical motion length (s, > 0)
   // Where the terms' running mean and spread start: a prior standing for term_prior.count()
@@ -118,7 +120,7 @@ struct StreamOptions {
   // Commitment: a segment on the best set is reported (`ended`) once every candidate ending up
   // to this many 30 Hz frames after it is scored, and never revised. 0 = at once; larger waits
   // for later candidates that might replace it (closer to offline, later events).
-  int commit_delay_frames = 3;
+  int commit_delay_frames = 4;
   // Work budget, in shifted ranges per second of input (a candidate or an Effort window is
   // (2s + 1)^2 ranges: 121 with the shipped model, ~9 us each here): a push may compute about
   // ranges_per_second x (its timestamp - the previous one) of them (9600: ~80 ranges, ~0.75 ms,

@@ -27,6 +27,12 @@ StreamRun stream_take(const Take& take, const EffortModel& model, const StreamOp
 // the pair weights, select threshold, activity gate, length prior and limbs.
 StreamOptions stream_options_for_lma(const MethodParams& params);
 
+// `params` with offline `lma`'s behaviour level off (behaviour_unexplained, behaviour_motions,
+// behaviour_fraction): the motions the stream decides. A whole behaviour is known only once its
+// end has passed the novelty kernel (2.5 s) and its boundary refinement (2 s), past the
+// latency an `ended` event may take, so the stream has no behaviour level (docs/runtime.md).
+MethodParams lma_motion_level(MethodParams params);
+
 struct StreamTakeFigures {
   std::string take;
   int offline_segments = 0;  // `lma` offline
@@ -39,13 +45,16 @@ struct StreamTakeFigures {
   std::vector<double> latencies_s;  // body ended events: confirmed - end
   bool has_truth = false;
   int truth_spans = 0;
-  MatchCounts offline_counts, stream_counts;  // against the truth (Eq. 3)
+  MatchCounts offline_counts, stream_counts;  // against the truth (Eq. 3); offline: its motion level
+  int offline_whole_segments = 0;      // offline `lma` as shipped, behaviours kept whole
+  MatchCounts offline_whole_counts;    // against the truth
   StreamStats stats;
   // Both sets of segments, 30 Hz frames [start, end] (`--list`).
   std::vector<std::pair<int, int>> offline_spans, ended_spans;
 };
 
-// `options` as given (stream_options_for_lma(params) and then the caller's changes).
+// `options` as given (stream_options_for_lma(params) and then the caller's changes); the
+// offline side is lma_motion_level(params), and offline_whole_* are `params` as given.
 StreamTakeFigures evaluate_stream_take(const EvalTake& take, const EffortModel& model, const MethodParams& params,
                                        const StreamOptions& options, double tolerance_s = 0.5);
 
