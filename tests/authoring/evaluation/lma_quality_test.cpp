@@ -29,6 +29,19 @@ std::optional<EffortModel> load_default_model() {
   return read_effort_model_file(model_path);
 }
 
+// CMU 86_01 with its motion spans, and the input `lma` segments it from (two threads).
+EvalTake load_86_01() {
+  return load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
+}
+SegmentationInput input_of(const EvalTake& take, const EffortModel& model) {
+  SegmentationInput input;
+  input.take = &take.take;
+  input.tracks = &take.tracks;
+  input.effort_model = &model;
+  input.threads = 2;
+  return input;
+}
+
 }  // namespace
 
 TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
@@ -115,12 +128,8 @@ TEST_CASE("lma: behaviour candidates join the decoder as whole stretches between
   LABANSEG_REQUIRE_SHARED_DATA();
   const std::optional<EffortModel> default_model = load_default_model();
   if (!default_model) return;
-  const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
-  SegmentationInput input;
-  input.take = &take.take;
-  input.tracks = &take.tracks;
-  input.effort_model = &*default_model;
-  input.threads = 2;
+  const EvalTake take = load_86_01();
+  const SegmentationInput input = input_of(take, *default_model);
   const auto lma = make_method("lma");
   // The motion level (whole behaviours off): pair candidates only.
   const std::vector<Segment> off = lma->segment(input, resolve_params(*lma, {{"behaviour_unexplained", 0.0}}));
@@ -152,12 +161,8 @@ TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly une
   LABANSEG_REQUIRE_SHARED_DATA();
   const std::optional<EffortModel> default_model = load_default_model();
   if (!default_model) return;
-  const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
-  SegmentationInput input;
-  input.take = &take.take;
-  input.tracks = &take.tracks;
-  input.effort_model = &*default_model;
-  input.threads = 2;
+  const EvalTake take = load_86_01();
+  const SegmentationInput input = input_of(take, *default_model);
   const auto lma = make_method("lma");
   const std::vector<Segment> motions =
       lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", 0.0}}));
