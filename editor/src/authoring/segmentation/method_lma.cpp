@@ -825,23 +825,26 @@ class ScoredLmaMethod : public SegmentationMethod {
       whole.push_back(motion);
     }
     if (whole.empty()) return;
+    // The per-limb row (aligned with `limbs`) a segment of `limb` is in; none for merged ones.
+    auto row_of = [&](const std::string& limb) -> std::vector<Segment>* {
+      for (std::size_t k = 0; per_limb != nullptr && k < limbs.size() && k < per_limb->size(); ++k) {
+        if (limb_name(limbs[k].limb) == limb) return &(*per_limb)[k];
+      }
+      return nullptr;
+    };
     std::vector<Segment> kept;
     for (std::size_t i = 0; i < out.size(); ++i) {
-      if (!replaced[i]) kept.push_back(std::move(out[i]));
-      else if (per_limb != nullptr) {
-        for (std::vector<Segment>& row : *per_limb) {
-          row.erase(std::remove_if(row.begin(), row.end(), [&](const Segment& s) {
-            return s.limb == out[i].limb && s.start_frame30 == out[i].start_frame30 && s.end_frame30 == out[i].end_frame30;
-          }), row.end());
-        }
+      if (!replaced[i]) {
+        kept.push_back(std::move(out[i]));
+      } else if (std::vector<Segment>* row = row_of(out[i].limb)) {
+        row->erase(std::remove_if(row->begin(), row->end(), [&](const Segment& s) {
+          return s.start_frame30 == out[i].start_frame30 && s.end_frame30 == out[i].end_frame30;
+        }), row->end());
       }
     }
     for (const Segment& motion : whole) {
       kept.push_back(motion);
-      if (per_limb == nullptr) continue;
-      for (std::size_t k = 0; k < limbs.size() && k < per_limb->size(); ++k) {
-        if (limb_name(limbs[k].limb) == motion.limb) (*per_limb)[k].push_back(motion);
-      }
+      if (std::vector<Segment>* row = row_of(motion.limb)) row->push_back(motion);
     }
     sort_by_span(kept);
     if (per_limb != nullptr) {
