@@ -36,6 +36,21 @@ BEHAVIOURS = {"behaviour_fraction": 0.5, "behaviour_score": 1.0}
 WHOLE_BEHAVIOURS = {"behaviour_motions": 0}
 # The start: a behaviour half of whose activity lies outside the decoder's motions is one motion.
 UNEXPLAINED_BEHAVIOURS = {"behaviour_unexplained": 0.5}
+# The same, with the whole behaviour's own activity gate freed: the start is the decoder's gate
+# (min_peak_speed 2 body units/s), so the row starts where lma_unexplained_behaviours does.
+BEHAVIOUR_GATE = dict(UNEXPLAINED_BEHAVIOURS, behaviour_min_peak_speed=2.0)
+# The same, with each whole behaviour less a transition at each end where it meets another
+# (behaviour_trim_s); the start is no trim, where lma_unexplained_behaviours starts.
+TRIMMED_BEHAVIOURS = dict(UNEXPLAINED_BEHAVIOURS, behaviour_trim_s=0.0)
+
+
+def freed_row(name, start, description):
+    """A row with learned pair weights whose `start` options (off in every other row) the tuner
+    may move; calibration and the length prior held off."""
+    return (name, start, ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free",
+                          ",".join(start)], description)
+
+
 VARIANTS = [
     ("lma_before", {}, ["--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
      "`lma` as it was before this benchmark (hand-chosen pair weights, absolute thresholds, 3.33 s cap)"),
@@ -46,22 +61,27 @@ VARIANTS = [
     ("lma_learned_weights", {}, ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH)],
      "pair-score weights learned from the tuning sources' truth (logistic regression)"),
     ("lma_all", dict(CALIBRATED, **LENGTH_PRIOR), ["--learn-pair-weights"], "all three changes"),
-    ("lma_behaviours", BEHAVIOURS,
-     ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(BEHAVIOURS)],
-     "learned weights and behaviour candidates: the stretches between the take's activity changes (whole-body "
-     "novelty peaks), one motion whatever their length"),
-    ("lma_whole_behaviours", WHOLE_BEHAVIOURS,
-     ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(WHOLE_BEHAVIOURS)],
-     "learned weights, and each behaviour of the take (`labanseg behaviours`) in which the decoder chose at most "
-     "`behaviour_motions` motions is one motion instead of them"),
-    ("lma_unexplained_behaviours", UNEXPLAINED_BEHAVIOURS,
-     ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free", ",".join(UNEXPLAINED_BEHAVIOURS)],
-     "learned weights, and each behaviour of the take whose active frames the decoder's motions leave unexplained "
-     "for at least the share `behaviour_unexplained` is one motion instead of them"),
+    freed_row("lma_behaviours", BEHAVIOURS,
+              "learned weights and behaviour candidates: the stretches between the take's activity changes "
+              "(whole-body novelty peaks), one motion whatever their length"),
+    freed_row("lma_whole_behaviours", WHOLE_BEHAVIOURS,
+              "learned weights, and each behaviour of the take (`labanseg behaviours`) in which the decoder chose "
+              "at most `behaviour_motions` motions is one motion instead of them"),
+    freed_row("lma_unexplained_behaviours", UNEXPLAINED_BEHAVIOURS,
+              "learned weights, and each behaviour of the take whose active frames the decoder's motions leave "
+              "unexplained for at least the share `behaviour_unexplained` is one motion instead of them"),
+    freed_row("lma_behaviour_gate", BEHAVIOUR_GATE,
+              "as `lma_unexplained_behaviours`, and a whole behaviour's fastest limb must reach its own speed "
+              "`behaviour_min_peak_speed` instead of the decoder's gate for short motions (slow styles' bows "
+              "and waves)"),
+    freed_row("lma_trimmed_behaviours", TRIMMED_BEHAVIOURS,
+              "as `lma_unexplained_behaviours`, and a behaviour kept whole is one motion less `behaviour_trim_s` "
+              "at each end where it meets another behaviour (the transition between two activities belongs to "
+              "neither)"),
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).
-LMA_ROW = os.environ.get("LMA_ROW", "lma_unexplained_behaviours")
+LMA_ROW = os.environ.get("LMA_ROW", "lma_trimmed_behaviours")
 
 TOLERANCE_S = 0.5
 START = time.time()

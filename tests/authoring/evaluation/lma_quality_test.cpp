@@ -10,6 +10,9 @@
 
 #include "labanseg/authoring/effort/effort_model_builder.h"
 #include "labanseg/authoring/evaluation/evaluation.h"
+#include "labanseg/authoring/io/body_tracks.h"
+#include "labanseg/authoring/io/take_loader.h"
+#include "labanseg/authoring/io/take_roles.h"
 #include "labanseg/authoring/segmentation/activity_change.h"
 #include "labanseg/authoring/segmentation/behaviours.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
@@ -29,10 +32,6 @@ std::optional<EffortModel> load_default_model() {
   return read_effort_model_file(model_path);
 }
 
-// CMU 86_01 with its motion spans, and the input `lma` segments it from (two threads).
-EvalTake load_86_01() {
-  return load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
-}
 SegmentationInput input_of(const EvalTake& take, const EffortModel& model) {
   SegmentationInput input;
   input.take = &take.take;
@@ -42,17 +41,35 @@ SegmentationInput input_of(const EvalTake& take, const EffortModel& model) {
   return input;
 }
 
+// CMU 86_01 with its motion spans, the committed model, and the input `lma` segments it from (two
+// threads). Not ready (a message said why) in a clone without the model. Its input points into
+// it: it is neither copied nor moved.
+struct Take86_01 {
+  std::optional<EffortModel> model = load_default_model();
+  EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
+  SegmentationInput input = model ? input_of(take, *model) : SegmentationInput{};
+  Take86_01() = default;
+  Take86_01(const Take86_01&) = delete;
+  Take86_01& operator=(const Take86_01&) = delete;
+  bool ready() const { return model.has_value(); }
+};
+
+// Whether `segments` holds one spanning behaviour `b` exactly (a behaviour kept whole).
+bool holds_behaviour(const std::vector<Segment>& segments, const Behaviour& b) {
+  return std::any_of(segments.begin(), segments.end(), [&](const Segment& s) {
+    return s.start_frame30 == b.start_frame30 && s.end_frame30 == b.end_frame30;
+  });
+}
+
 }  // namespace
 
 TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  const std::optional<EffortModel> default_model = load_default_model();
-  if (!default_model) return;
-  const EffortModel& model = *default_model;
-  const std::vector<EvalTake> takes{load_eval_take(test::data_path("cmu86/86_01.amc"),
-                                                   test::data_path("cmu86/86_01.motions.csv"))};
+  const Take86_01 t;
+  if (!t.ready()) return;
+  const std::vector<EvalTake> takes{t.take};
   MethodContext context;
-  context.effort_model = &model;
+  context.effort_model = &*t.model;
   context.threads = 2;
   const auto lma = make_method("lma");
   const auto paper = make_method("lma-paper");
@@ -70,16 +87,11 @@ TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
 
   // The global decoder's segments never overlap by more than a shared boundary frame and lie
   // in the take.
-  SegmentationInput input;
-  input.take = &takes.front().take;
-  input.tracks = &takes.front().tracks;
-  input.effort_model = &model;
-  input.threads = 2;
-  const std::vector<Segment> segs = lma->segment(input, resolve_params(*lma, {}));
+  const std::vector<Segment> segs = lma->segment(t.input, resolve_params(*lma, {}));
   REQUIRE(!segs.empty());
   for (std::size_t i = 0; i < segs.size(); ++i) {
     CHECK(segs[i].start_frame30 >= 0);
-    CHECK(segs[i].end_frame30 < takes.front().tracks.frame_count());
+    CHECK(segs[i].end_frame30 < t.take.tracks.frame_count());
     CHECK(segs[i].end_frame30 - segs[i].start_frame30 + 1 >= 20);
     if (i > 0) CHECK(segs[i].start_frame30 >= segs[i - 1].end_frame30);
     CHECK(segs[i].has_effort);
@@ -88,15 +100,9 @@ TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
 
 TEST_CASE("lma: the shared instance's cache answers a decoder change exactly as a fresh instance") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  const std::optional<EffortModel> default_model = load_default_model();
-  if (!default_model) return;
-  const EffortModel& model = *default_model;
-  const EvalTake take = load_eval_take(test::data_path("cmu86/86_01.amc"), test::data_path("cmu86/86_01.motions.csv"));
-  SegmentationInput input;
-  input.take = &take.take;
-  input.tracks = &take.tracks;
-  input.effort_model = &model;
-  input.threads = 2;
+  const Take86_01 t;
+  if (!t.ready()) return;
+  const SegmentationInput& input = t.input;
   const SegmentationMethod* shared = shared_method("lma");
   REQUIRE(shared != nullptr);
   CHECK(shared_method("lma") == shared);
@@ -111,9 +117,10 @@ TEST_CASE("lma: the shared instance's cache answers a decoder change exactly as 
     }
     return true;
   };
-  const MethodParams a = resolve_params(*shared, {});
-  const MethodParams b = resolve_params(*shared, {{"select_threshold", 2.0}});
-  const MethodParams c = resolve_params(*shared, {{"pruned_speed_threshold", 1.0}});
+  // At the motion level (whole behaviours off), where a threshold's effect on the count shows.
+  const MethodParams a = resolve_params(*shared, {{"behaviour_unexplained", 0.0}});
+  const MethodParams b = resolve_params(*shared, {{"select_threshold", 2.0}, {"behaviour_unexplained", 0.0}});
+  const MethodParams c = resolve_params(*shared, {{"pruned_speed_threshold", 1.0}, {"behaviour_unexplained", 0.0}});
   const std::vector<Segment> first = shared->segment(input, a);
   const std::vector<Segment> decoded = shared->segment(input, b);  // from the cache
   const std::vector<Segment> reanalysed = shared->segment(input, c);  // new analyses
@@ -122,14 +129,17 @@ TEST_CASE("lma: the shared instance's cache answers a decoder change exactly as 
   CHECK(same(decoded, fresh->segment(input, b)));
   CHECK(same(reanalysed, fresh->segment(input, c)));
   CHECK(same(shared->segment(input, a), first));
+  // With the shipped behaviour level too (its Effort is cached per take).
+  const MethodParams shipped = resolve_params(*shared, {});
+  CHECK(same(shared->segment(input, shipped), fresh->segment(input, shipped)));
 }
 
 TEST_CASE("lma: behaviour candidates join the decoder as whole stretches between activity changes") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  const std::optional<EffortModel> default_model = load_default_model();
-  if (!default_model) return;
-  const EvalTake take = load_86_01();
-  const SegmentationInput input = input_of(take, *default_model);
+  const Take86_01 t;
+  if (!t.ready()) return;
+  const EvalTake& take = t.take;
+  const SegmentationInput& input = t.input;
   const auto lma = make_method("lma");
   // The motion level (whole behaviours off): pair candidates only.
   const std::vector<Segment> off = lma->segment(input, resolve_params(*lma, {{"behaviour_unexplained", 0.0}}));
@@ -159,10 +169,10 @@ TEST_CASE("lma: behaviour candidates join the decoder as whole stretches between
 
 TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly unexplained, becomes one motion instead") {
   LABANSEG_REQUIRE_SHARED_DATA();
-  const std::optional<EffortModel> default_model = load_default_model();
-  if (!default_model) return;
-  const EvalTake take = load_86_01();
-  const SegmentationInput input = input_of(take, *default_model);
+  const Take86_01 t;
+  if (!t.ready()) return;
+  const EvalTake& take = t.take;
+  const SegmentationInput& input = t.input;
   const auto lma = make_method("lma");
   const std::vector<Segment> motions =
       lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", 0.0}}));
@@ -177,11 +187,11 @@ TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly une
   for (int most = 0; most <= 2; ++most) {
     CAPTURE(most);
     const std::vector<Segment> out =
-        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", most}, {"behaviour_unexplained", 0.0}}));
+        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", most}, {"behaviour_unexplained", 0.0}, {"behaviour_trim_s", 0.0}}));
     int whole = 0;
     for (const Behaviour& b : behaviours) {
       const auto is_b = [&](const Segment& s) { return s.start_frame30 == b.start_frame30 && s.end_frame30 == b.end_frame30; };
-      const bool kept_whole = std::any_of(out.begin(), out.end(), is_b);
+      const bool kept_whole = holds_behaviour(out, b);
       int touching = 0;
       for (const Segment& m : motions) {
         if (!touches(m, b)) continue;
@@ -214,17 +224,14 @@ TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly une
   }
 
   // By the share of activity the motions leave unexplained: the behaviours kept whole at a share
-  // are kept at every lower one too, and the shipped default is one of these settings.
+  // are kept at every lower one too, and the shipped default is one of these settings. (Spans
+  // untrimmed here, to compare them with the behaviours' own; the next cases test the trim.)
   auto kept_whole = [&](double share) {
     const std::vector<Segment> out =
-        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", share}}));
+        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", share}, {"behaviour_trim_s", 0.0}}));
     std::vector<int> starts;
     for (const Behaviour& b : behaviours) {
-      if (std::any_of(out.begin(), out.end(), [&](const Segment& s) {
-            return s.start_frame30 == b.start_frame30 && s.end_frame30 == b.end_frame30;
-          })) {
-        starts.push_back(b.start_frame30);
-      }
+      if (holds_behaviour(out, b)) starts.push_back(b.start_frame30);
     }
     return starts;
   };
@@ -236,4 +243,86 @@ TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly une
                     << kept_whole(shipped).size() << " at the shipped " << shipped);
   CHECK(loose.size() >= kept_whole(shipped).size());
   CHECK(kept_whole(shipped).size() >= 1);
+}
+
+TEST_CASE("lma: a whole behaviour's own activity gate keeps a slow bow whole that the decoder's gate drops") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const std::optional<EffortModel> model = load_default_model();
+  if (!model) return;
+  // A Bandai-Namco bow in the sad style: one slow 5.5 s bow, then the return to rest; its
+  // fastest limb peaks under the decoder's 2 body units/s.
+  const Take take = load_take(test::data_path("bandai1/dataset-1_bow_sad_001.bvh"));
+  const BodyTracks tracks = make_body_tracks(take, take_roles(take));
+  SegmentationInput input;
+  input.take = &take;
+  input.tracks = &tracks;
+  input.effort_model = &*model;
+  input.threads = 2;
+  const auto lma = make_method("lma");
+  const std::vector<Behaviour> behaviours = find_behaviours(tracks).behaviours;
+  REQUIRE(!behaviours.empty());
+  auto run = [&](double gate) { return lma->segment(input, resolve_params(*lma, {{"behaviour_min_peak_speed", gate}, {"behaviour_trim_s", 0.0}})); };
+  auto kept_whole = [&](double gate) {
+    std::vector<int> starts;
+    for (const Behaviour& b : behaviours) {
+      if (holds_behaviour(run(gate), b)) starts.push_back(b.start_frame30);
+    }
+    return starts;
+  };
+  // -1 reads the decoder's gate: min_peak_speed while min_peak_fraction is 0, as shipped.
+  const MethodParams shipped = resolve_params(*lma, {});
+  REQUIRE(shipped.at("min_peak_fraction") == 0.0);
+  CHECK(kept_whole(-1.0) == kept_whole(shipped.at("min_peak_speed")));
+  // Each behaviour's decision stands alone, so a lower gate keeps a superset whole.
+  std::vector<int> previous;
+  for (double gate : {4.0, 2.0, 1.0, 0.0}) {
+    CAPTURE(gate);
+    const std::vector<int> now = kept_whole(gate);
+    for (int start : previous) CHECK(std::find(now.begin(), now.end(), start) != now.end());
+    MESSAGE("sad bow, behaviour_min_peak_speed " << gate << ": " << now.size() << " of " << behaviours.size()
+                                                 << " behaviours kept whole");
+    previous = now;
+  }
+  // The bow (the first behaviour) is whole at a gate of 1 body unit/s, not at the decoder's.
+  const std::vector<int> at_one = kept_whole(1.0), at_decoders = kept_whole(-1.0);
+  CHECK(std::find(at_one.begin(), at_one.end(), behaviours.front().start_frame30) != at_one.end());
+  CHECK(std::find(at_decoders.begin(), at_decoders.end(), behaviours.front().start_frame30) == at_decoders.end());
+}
+
+TEST_CASE("lma: a whole behaviour less behaviour_trim_s is the behaviour less it where it meets another") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const Take86_01 t;
+  if (!t.ready()) return;
+  const auto lma = make_method("lma");
+  const std::vector<Behaviour> behaviours = find_behaviours(t.take.tracks).behaviours;
+  auto run = [&](double trim_s) { return lma->segment(t.input, resolve_params(*lma, {{"behaviour_trim_s", trim_s}})); };
+  const std::vector<Segment> full = run(0.0), trimmed = run(0.5);
+  const int trim = 15, last_frame = t.take.tracks.frame_count() - 1;  // 0.5 s at 30 Hz
+  int whole = 0;
+  for (const Behaviour& b : behaviours) {
+    if (!holds_behaviour(full, b)) continue;
+    ++whole;
+    // The take's own ends stay; an end that meets another behaviour moves inwards.
+    const int first = b.start_frame30 > 0 ? b.start_frame30 + trim : b.start_frame30;
+    const int last = b.end_frame30 < last_frame ? b.end_frame30 - trim : b.end_frame30;
+    CAPTURE(b.start_frame30);
+    CHECK(std::any_of(trimmed.begin(), trimmed.end(), [&](const Segment& s) {
+      return s.start_frame30 == first && s.end_frame30 == last && s.has_effort;
+    }));
+  }
+  CHECK(whole >= 1);
+  // Nothing else moves: the decoder's motions are the same with and without the trim.
+  auto is_whole = [&](const Segment& s, int margin) {
+    return std::any_of(behaviours.begin(), behaviours.end(), [&](const Behaviour& b) {
+      return std::abs(s.start_frame30 - b.start_frame30) <= margin && std::abs(s.end_frame30 - b.end_frame30) <= margin;
+    });
+  };
+  std::vector<std::pair<int, int>> motions_full, motions_trimmed;
+  for (const Segment& s : full) {
+    if (!is_whole(s, 0)) motions_full.emplace_back(s.start_frame30, s.end_frame30);
+  }
+  for (const Segment& s : trimmed) {
+    if (!is_whole(s, trim)) motions_trimmed.emplace_back(s.start_frame30, s.end_frame30);
+  }
+  CHECK(motions_full == motions_trimmed);
 }

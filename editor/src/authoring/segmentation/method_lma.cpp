@@ -90,21 +90,22 @@ class ScoredLmaMethod : public SegmentationMethod {
 
   std::vector<ParamSpec> params() const override {
     std::vector<ParamSpec> specs;
-    ParamSpec search{"dense", 0.0, 0.0, 1.0, 1.0, "0|1",
-                     "0 = pruned search over end-effector speed minima [4.2], 1 = every segment 20-100 frames"};
-    search.tuned = false;
-    specs.push_back(search);
-    specs.push_back({"pruned_speed_threshold", 0.75, 0.1, 10.0, 0.5, "body units/s",
+    // A structural choice or an ablated option: the tuner leaves it as given unless freed.
+    auto held_fixed = [&specs](ParamSpec spec) {
+      spec.tuned = false;
+      specs.push_back(std::move(spec));
+    };
+    held_fixed({"dense", 0.0, 0.0, 1.0, 1.0, "0|1",
+                "0 = pruned search over end-effector speed minima [4.2], 1 = every segment 20-100 frames"});
+    specs.push_back({"pruned_speed_threshold", 0.5, 0.1, 10.0, 0.5, "body units/s",
                      "pruned search: speed minima of the end effector below this are candidate boundaries"});
     specs.push_back({"pruned_speed_fraction", 0.0, 0.0, 1.0, 0.05, "of the limb's 95th-percentile speed",
                      "when > 0: the pruned search's threshold calibrated on the take, this fraction of the limb's "
                      "95th-percentile speed (pruned_speed_threshold is then unused)"});
     // Learned from truth, not tuned: docs/benchmark.py sets it per fold to the geometric mean
     // length of the tuning sources' truth spans.
-    ParamSpec typical{"length_prior_s", 1.5, 0.3, 10.0, 0.25, "s",
-                      "typical motion length of the length term's log-normal prior (w_length; learned from truth)"};
-    typical.tuned = false;
-    specs.push_back(typical);
+    held_fixed({"length_prior_s", 1.5, 0.3, 10.0, 0.25, "s",
+                "typical motion length of the length term's log-normal prior (w_length; learned from truth)"});
     for (int t = 0; t < kPairTermCount; ++t) {
       const PairTerm term = static_cast<PairTerm>(t);
       ParamSpec w{std::string("w_") + pair_term_name(term), default_weight(term), -4.0, 4.0, 0.5,
@@ -113,25 +114,19 @@ class ScoredLmaMethod : public SegmentationMethod {
       w.tuned = term == PairTerm::kLength;  // the new term's weight is the tuner's to find
       specs.push_back(w);
     }
-    ParamSpec window{"effort_window_frames", 20.0, 0.0, 60.0, 5.0, "frames at 30 Hz",
-                     "Effort windows before/after each candidate boundary (effort_change, effort_contrast); 0 = off"};
-    window.tuned = false;
-    specs.push_back(window);
-    ParamSpec decoder{"decoder", 1.0, 0.0, 1.0, 1.0, "0|1",
-                      "0 = the paper's row/column minima over the score band, per limb, limbs merged; "
-                      "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"};
-    decoder.tuned = false;
-    specs.push_back(decoder);
-    specs.push_back({"select_threshold", -0.25, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
+    held_fixed({"effort_window_frames", 20.0, 0.0, 60.0, 5.0, "frames at 30 Hz",
+                "Effort windows before/after each candidate boundary (effort_change, effort_contrast); 0 = off"});
+    held_fixed({"decoder", 1.0, 0.0, 1.0, 1.0, "0|1",
+                "0 = the paper's row/column minima over the score band, per limb, limbs merged; "
+                "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"});
+    specs.push_back({"select_threshold", 0.0, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
                      "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
     // Default chosen on the throwing chain of an earlier report (issue 6): the smallest gate
     // at which its similarity stops improving (0 -> -3.5, 1 -> -1.0, 2, 3, 4 -> 0.0).
     // Held fixed while tuning (as the limb count is) so that the benchmark can ablate it.
-    ParamSpec gate{"min_peak_speed", 2.0, 0.0, 10.0, 0.5, "body units/s",
-                   "decoder 1: a pair is eligible only when its limb's end effector reaches this speed inside it "
-                   "(0 = off); keeps still limbs (legs during arm gestures) from proposing motions"};
-    gate.tuned = false;
-    specs.push_back(gate);
+    held_fixed({"min_peak_speed", 2.0, 0.0, 10.0, 0.5, "body units/s",
+                "decoder 1: a pair is eligible only when its limb's end effector reaches this speed inside it "
+                "(0 = off); keeps still limbs (legs during arm gestures) from proposing motions"});
     specs.push_back({"min_peak_fraction", 0.0, 0.0, 1.0, 0.05, "of the body's 95th-percentile speed",
                      "decoder 1: when > 0, a pair is eligible only when its limb's end effector reaches this fraction of "
                      "the fastest limb's 95th-percentile speed over the take (the gate calibrated on the take)"});
@@ -140,45 +135,40 @@ class ScoredLmaMethod : public SegmentationMethod {
     specs.push_back({"rise_threshold", 0.0, 0.0, 2.0, 0.1, "score units",
                      "decoder 0: keep a score minimum only when the score rises by more than this after it"});
     // Held fixed while tuning; docs/benchmark.md ablates longer candidates with a length prior.
-    ParamSpec max_length{"max_length_s", kMaxSegmentFrames / 30.0, 1.0, 10.0, 0.5, "s",
-                         "longest candidate segment (the paper's 3.33 s); longer ones cost quadratically more pairs"};
-    max_length.tuned = false;
-    specs.push_back(max_length);
-    ParamSpec limbs{"limbs", 4.0, 2.0, 4.0, 2.0, "limbs",
-                    "2 = both arms (the paper's adjustment), 4 = arms and legs (whole body)"};
-    limbs.tuned = false;
-    specs.push_back(limbs);
-    ParamSpec arm{"arm", 0.0, 0.0, 2.0, 1.0, "0|1|2", "0 = both arms, 1 = right arm only, 2 = left arm only"};
-    arm.tuned = false;
-    specs.push_back(arm);
+    held_fixed({"max_length_s", kMaxSegmentFrames / 30.0, 1.0, 10.0, 0.5, "s",
+                "longest candidate segment (the paper's 3.33 s); longer ones cost quadratically more pairs"});
+    held_fixed({"limbs", 4.0, 2.0, 4.0, 2.0, "limbs",
+                "2 = both arms (the paper's adjustment), 4 = arms and legs (whole body)"});
+    held_fixed({"arm", 0.0, 0.0, 2.0, 1.0, "0|1|2", "0 = both arms, 1 = right arm only, 2 = left arm only"});
     specs.push_back({"merge_threshold_s", 0.3, 0.0, 1.5, 0.1, "s",
                      "decoder 0: segments of two limbs whose both boundaries are this close become their average"});
     // Not tuned unless a run frees them (tune --free): docs/benchmark.md ablates them.
-    ParamSpec behaviour{"behaviour_fraction", 0.0, 0.0, 1.0, 0.1, "of the take's largest novelty",
-                        "decoder 1: when > 0, the stretches between the take's activity changes (novelty peaks at or "
-                        "above this fraction, activity_change.h) are candidates too, one motion whatever their length"};
-    behaviour.tuned = false;
-    specs.push_back(behaviour);
-    ParamSpec behaviour_score{"behaviour_score", 1.0, -2.0, 6.0, 0.5, "score units (as the pair score)",
-                              "decoder 1: a behaviour candidate's score when its ends stand out fully (scaled by how "
-                              "much the weaker end's novelty peak exceeds any peak inside it)"};
-    behaviour_score.tuned = false;
-    specs.push_back(behaviour_score);
-    ParamSpec behaviour_motions{"behaviour_motions", -1.0, -1.0, 3.0, 1.0, "motions",
-                                "when >= 0: a behaviour of the take (behaviours.h) in which the decoder chose at most "
-                                "this many motions is itself one motion and replaces them (a repeated or long "
-                                "activity, a wave or a bow, kept whole); -1 = off"};
-    behaviour_motions.tuned = false;
-    specs.push_back(behaviour_motions);
+    held_fixed({"behaviour_fraction", 0.0, 0.0, 1.0, 0.1, "of the take's largest novelty",
+                "decoder 1: when > 0, the stretches between the take's activity changes (novelty peaks at or "
+                "above this fraction, activity_change.h) are candidates too, one motion whatever their length"});
+    held_fixed({"behaviour_score", 1.0, -2.0, 6.0, 0.5, "score units (as the pair score)",
+                "decoder 1: a behaviour candidate's score when its ends stand out fully (scaled by how "
+                "much the weaker end's novelty peak exceeds any peak inside it)"});
+    held_fixed({"behaviour_motions", -1.0, -1.0, 3.0, 1.0, "motions",
+                "when >= 0: a behaviour of the take (behaviours.h) in which the decoder chose at most "
+                "this many motions is itself one motion and replaces them (a repeated or long "
+                "activity, a wave or a bow, kept whole); -1 = off"});
     // The default is the benchmark's tuning on all sources (docs/benchmark.md, row
     // lma_unexplained_behaviours); tuned only when freed, as the other behaviour options.
-    ParamSpec behaviour_unexplained{"behaviour_unexplained", 0.4, 0.0, 1.0, 0.1, "of the behaviour's active frames",
-                                    "when > 0: a behaviour of the take whose active frames (some limb faster than "
-                                    "pruned_speed_threshold, the absolute one) lie outside the decoder's motions for at least this share "
-                                    "is itself one motion and replaces them (what the motions leave unexplained is "
-                                    "still the activity); 0 = off"};
-    behaviour_unexplained.tuned = false;
-    specs.push_back(behaviour_unexplained);
+    held_fixed({"behaviour_unexplained", 0.4, 0.0, 1.0, 0.1, "of the behaviour's active frames",
+                "when > 0: a behaviour of the take whose active frames (some limb faster than "
+                "pruned_speed_threshold, the absolute one) lie outside the decoder's motions for at least this share "
+                "is itself one motion and replaces them (what the motions leave unexplained is "
+                "still the activity); 0 = off"});
+    // The default is the benchmark's tuning on all sources (row lma_trimmed_behaviours, kept).
+    held_fixed({"behaviour_trim_s", 0.25, 0.0, 1.5, 0.25, "s",
+                "a behaviour kept whole is one motion less this much at each end where it meets another "
+                "behaviour (one activity gives way to the next over a transition that belongs to neither "
+                "motion); 0 = the behaviour's own span"});
+    held_fixed({"behaviour_min_peak_speed", -1.0, -1.0, 4.0, 0.25, "body units/s",
+                "when >= 0: a behaviour is kept whole only when its fastest limb reaches this speed "
+                "somewhere in it (a slow style's whole bow or wave need not reach a short motion's "
+                "peak); -1 = the decoder's activity gate (min_peak_speed)"});
     return specs;
   }
 
@@ -775,7 +765,8 @@ class ScoredLmaMethod : public SegmentationMethod {
   // touch at most behaviour_motions times (when >= 0), or whose active frames they leave
   // unexplained for at least the share behaviour_unexplained (when > 0), becomes one motion of
   // the limb moving most in it, replacing those motions, when that limb passes the activity
-  // gate and the behaviour crosses no long gap. An activity the pair candidates cannot hold
+  // gate (behaviour_min_peak_speed, or the decoder's) and the behaviour crosses no long gap; its
+  // span is the behaviour's less behaviour_trim_s where it meets a neighbour. An activity the pair candidates cannot hold
   // whole (a bow longer than max_length_s, a wave of many strokes, or one the decoder chose
   // nothing in) is then one motion; a behaviour of separate motions with rests between keeps
   // them. The motion's confidence is how much its weaker end stands out on the novelty curve
@@ -791,8 +782,10 @@ class ScoredLmaMethod : public SegmentationMethod {
     if (found->behaviours.empty()) return;
     const LmaOptions options = limb_analysis_options(input, params, tracks);
     const std::vector<std::vector<double>> speeds = limb_speeds(tracks, limbs, options);
-    const double gate = activity_gate(limbs, params);
+    const double own_gate = param(params, "behaviour_min_peak_speed");
+    const double gate = own_gate >= 0.0 ? own_gate : activity_gate(limbs, params);
     const int last_frame = tracks.frame_count() - 1;
+    const int trim = static_cast<int>(std::lround(param(params, "behaviour_trim_s") * 30.0));  // 30 Hz frames
     const double top = found->novelty.empty() ? 0.0 : *std::max_element(found->novelty.begin(), found->novelty.end());
     auto stands_out = [&](int frame) {
       if (frame <= 0 || frame >= last_frame || top <= 0.0) return 1.0;
@@ -815,9 +808,13 @@ class ScoredLmaMethod : public SegmentationMethod {
       double carrier_peak = 0.0;
       const std::size_t carrier = fastest_limb(speeds, first, last, carrier_peak);
       if (carrier_peak < gate) continue;  // nothing moves in it: a hold, not a motion
+      // Less the transitions to the neighbouring behaviours (none at the take's ends).
+      const int motion_first = first > 0 ? first + trim : first;
+      const int motion_last = last < last_frame ? last - trim : last;
+      if (motion_last - motion_first + 1 < kMinSegmentFrames) continue;
       Segment motion;
-      motion.start_frame30 = first;
-      motion.end_frame30 = last;
+      motion.start_frame30 = motion_first;
+      motion.end_frame30 = motion_last;
       motion.limb = limb_name(limbs[carrier].limb);
       motion.confidence = std::min(stands_out(first), stands_out(last + 1));
       behaviour_effort(input, motion);
