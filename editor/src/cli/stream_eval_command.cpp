@@ -45,7 +45,7 @@ int run_stream_eval(int argc, char** argv) {
   const SegmentationMethod* lma = shared_method("lma");
   MethodParams overrides;
   if (args.has("--params")) overrides = read_params_file(args.value("--params")).params;
-  const MethodParams params = resolve_params(*lma, overrides);
+  const MethodParams params = stream_lma_params(*lma, overrides);
   StreamOptions options = stream_options_for_lma(params);
   options.commit_delay_frames = static_cast<int>(args.integer("--commit-delay", options.commit_delay_frames));
   options.ranges_per_second = args.number("--ranges-per-second", options.ranges_per_second);

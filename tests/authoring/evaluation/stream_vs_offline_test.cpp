@@ -159,7 +159,7 @@ void check_exact(const std::string& path, const char* label) {
 // within 0.5 s, no overlap in any stream, similarity within 2 points, latency median <= 0.5 s
 // and p95 <= 1 s).
 StreamTakeFigures defaults_figures(const EvalTake& take, const EffortModel& model) {
-  const MethodParams params = resolve_params(*shared_method("lma"), {});
+  const MethodParams params = stream_lma_params(*shared_method("lma"));
   const StreamTakeFigures f = evaluate_stream_take(take, model, params, stream_options_for_lma(params));
   std::printf("stream_vs_offline %s: offline %d ended %d matched %d overlaps %d/%d latency median %.2f p95 %.2f",
               take.path.c_str(), f.offline_segments, f.ended, f.matched, f.body_overlaps, f.limb_overlaps,

@@ -57,6 +57,13 @@ StreamOptions stream_options_for_lma(const MethodParams& params) {
   return o;
 }
 
+MethodParams stream_lma_params(const SegmentationMethod& lma, MethodParams overrides) {
+  const StreamOptions stream;
+  overrides.emplace("pruned_speed_threshold", stream.pruned_speed_threshold);
+  overrides.emplace("select_threshold", stream.select_threshold);
+  return resolve_params(lma, overrides);
+}
+
 MethodParams lma_motion_level(MethodParams params) {
   params["behaviour_unexplained"] = 0.0;
   params["behaviour_motions"] = -1.0;

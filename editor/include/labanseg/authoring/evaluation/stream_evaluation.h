@@ -27,6 +27,14 @@ StreamRun stream_take(const Take& take, const EffortModel& model, const StreamOp
 // the pair weights, select threshold, activity gate, length prior and limbs.
 StreamOptions stream_options_for_lma(const MethodParams& params);
 
+// The `lma` parameters (resolved) the stream runs with by default: `lma`'s defaults and
+// `overrides`, with the pruned speed threshold and the select threshold the stream's own
+// (StreamOptions) unless `overrides` sets them. Offline's defaults for these two (0.5 body
+// units/s, 0) were tuned together with its whole behaviours, which the stream has not; at them
+// the stream's running standardisations and early commitment reproduce offline's motion level
+// worse (docs/runtime.md), so the stream keeps the values tuned for the motion level (0.75, -0.25).
+MethodParams stream_lma_params(const SegmentationMethod& lma, MethodParams overrides = {});
+
 // `params` with offline `lma`'s behaviour level off (behaviour_unexplained, behaviour_motions,
 // behaviour_fraction): the motions the stream decides. A whole behaviour is known only once its
 // end has passed the novelty kernel (2.5 s) and its boundary refinement (2 s), past the
