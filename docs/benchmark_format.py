@@ -87,9 +87,9 @@ def format_report(suite, rows, methods, lma_row, tuned_sources, evals_dir, param
       "every whole-behaviour row rests on settings chosen on Bandai. Whole behaviours by their unexplained share "
       "were first tried in a sketch over held-out segments of the earlier kept row. The trim of whole behaviours "
       "(`behaviour_trim_s`) came from reading the shipped `lma`'s misses on the Bandai chains (their ends 0.5-1 s "
-      "outside the truth's), and before building it I counted by hand what a 0.25 s trim would do to 86_01's "
-      "segments; the tuner then chose the trim per fold. With one take of 13 spans, the `cmu86` column moves by "
-      "0.04 a half-point and is the least certain of the four.")
+      "outside the truth's), and before it was built, what a 0.25 s trim would do to 86_01's segments was "
+      "counted by hand; the tuner then chose the trim per fold. With one take of 13 spans, the `cmu86` column "
+      "moves by 0.04 a half-point and is the least certain of the four.")
     w("- **Scores.** Each cell is *similarity per truth span* (Eq. 3, s = TP - (FP + FN) / 2, over the source's "
       "spans: 1 = every span matched and nothing extra, 0 = as many misses as hits) and, in brackets, boundary F1 "
       "(every segment's start and end against every truth span's, within %.1f s; boundary_metrics.h). Matching "
