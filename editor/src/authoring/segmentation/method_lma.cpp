@@ -766,11 +766,11 @@ class ScoredLmaMethod : public SegmentationMethod {
   // unexplained for at least the share behaviour_unexplained (when > 0), becomes one motion of
   // the limb moving most in it, replacing those motions, when that limb passes the activity
   // gate (behaviour_min_peak_speed, or the decoder's) and the behaviour crosses no long gap; its
-  // span is the behaviour's less behaviour_trim_s where it meets a neighbour. An activity the pair candidates cannot hold
-  // whole (a bow longer than max_length_s, a wave of many strokes, or one the decoder chose
-  // nothing in) is then one motion; a behaviour of separate motions with rests between keeps
-  // them. The motion's confidence is how much its weaker end stands out on the novelty curve
-  // (the take's ends: 1).
+  // span is the behaviour's less behaviour_trim_s where it meets a neighbour. An activity the
+  // pair candidates cannot hold whole (a bow longer than max_length_s, a wave of many strokes,
+  // or one the decoder chose nothing in) is then one motion; a behaviour of separate motions
+  // with rests between keeps them. The motion's confidence is how much its weaker end stands
+  // out on the novelty curve (the take's ends: 1).
   void keep_behaviours_whole(const SegmentationInput& input, const MethodParams& params,
                              const std::vector<LimbScore>& limbs, std::vector<Segment>& out,
                              std::vector<std::vector<Segment>>* per_limb) const {
