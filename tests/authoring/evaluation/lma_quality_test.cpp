@@ -61,6 +61,15 @@ bool holds_behaviour(const std::vector<Segment>& segments, const Behaviour& b) {
   });
 }
 
+// The first frames of the `behaviours` that `segments` holds whole, in order.
+std::vector<int> whole_behaviour_starts(const std::vector<Segment>& segments, const std::vector<Behaviour>& behaviours) {
+  std::vector<int> starts;
+  for (const Behaviour& b : behaviours) {
+    if (holds_behaviour(segments, b)) starts.push_back(b.start_frame30);
+  }
+  return starts;
+}
+
 }  // namespace
 
 TEST_CASE("lma quality: lma's pair AUC on 86_01 beats lma-paper's") {
@@ -227,13 +236,9 @@ TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly une
   // are kept at every lower one too, and the shipped default is one of these settings. (Spans
   // untrimmed here, to compare them with the behaviours' own; the next cases test the trim.)
   auto kept_whole = [&](double share) {
-    const std::vector<Segment> out =
-        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", share}, {"behaviour_trim_s", 0.0}}));
-    std::vector<int> starts;
-    for (const Behaviour& b : behaviours) {
-      if (holds_behaviour(out, b)) starts.push_back(b.start_frame30);
-    }
-    return starts;
+    return whole_behaviour_starts(
+        lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", share}, {"behaviour_trim_s", 0.0}})),
+        behaviours);
   };
   const std::vector<int> loose = kept_whole(0.2), strict = kept_whole(0.9);
   for (int start : strict) CHECK(std::find(loose.begin(), loose.end(), start) != loose.end());
@@ -251,23 +256,17 @@ TEST_CASE("lma: a whole behaviour's own activity gate keeps a slow bow whole tha
   if (!model) return;
   // A Bandai-Namco bow in the sad style: one slow 5.5 s bow, then the return to rest; its
   // fastest limb peaks under the decoder's 2 body units/s.
-  const Take take = load_take(test::data_path("bandai1/dataset-1_bow_sad_001.bvh"));
-  const BodyTracks tracks = make_body_tracks(take, take_roles(take));
-  SegmentationInput input;
-  input.take = &take;
-  input.tracks = &tracks;
-  input.effort_model = &*model;
-  input.threads = 2;
+  EvalTake bow;
+  bow.take = load_take(test::data_path("bandai1/dataset-1_bow_sad_001.bvh"));
+  bow.tracks = make_body_tracks(bow.take, take_roles(bow.take));
+  const SegmentationInput input = input_of(bow, *model);
   const auto lma = make_method("lma");
-  const std::vector<Behaviour> behaviours = find_behaviours(tracks).behaviours;
+  const std::vector<Behaviour> behaviours = find_behaviours(bow.tracks).behaviours;
   REQUIRE(!behaviours.empty());
-  auto run = [&](double gate) { return lma->segment(input, resolve_params(*lma, {{"behaviour_min_peak_speed", gate}, {"behaviour_trim_s", 0.0}})); };
   auto kept_whole = [&](double gate) {
-    std::vector<int> starts;
-    for (const Behaviour& b : behaviours) {
-      if (holds_behaviour(run(gate), b)) starts.push_back(b.start_frame30);
-    }
-    return starts;
+    return whole_behaviour_starts(
+        lma->segment(input, resolve_params(*lma, {{"behaviour_min_peak_speed", gate}, {"behaviour_trim_s", 0.0}})),
+        behaviours);
   };
   // -1 reads the decoder's gate: min_peak_speed while min_peak_fraction is 0, as shipped.
   const MethodParams shipped = resolve_params(*lma, {});
