@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Chooses the behaviour and motion-type settings on the Bandai chains, reports them on takes
-nothing was chosen on, and writes docs/behaviours.md (issue 21).
+"""Chooses the behaviour and motion-type settings on clip chains, reports them on takes nothing
+was chosen on, and writes docs/behaviours.md (issue 21).
 
 Run through docs/make_behaviours.sh (from the repository root, data paths repository-relative).
 Every number in the report comes from a `labanseg behaviours` or `labanseg eval` run of this
@@ -8,9 +8,12 @@ script; nothing is typed in by hand.
 
 Protocol:
 - Behaviours (`labanseg behaviours`): a grid over the novelty kernel, the activity window, the
-  shortest behaviour, the peak fraction and the type scale, scored by frame accuracy on the
-  Bandai chains of the quality benchmark (5 actions a chain, flowing); the best setting is then
-  run on CMU 86_01 and 13_29, whose behaviour truth nothing was chosen on.
+  shortest behaviour, the peak fraction, the type scale and the boundary refinement, scored by
+  frame accuracy on two sources, each weighing half: the Bandai chains of the quality benchmark
+  (5 actions a chain, flowing, none repeated) and PERFORM run chains (runs of three clips of one
+  action, one action coming back after two others: the only source that tells the grid how
+  unlike two instances of one activity may be); the best setting is then run on CMU 86_01 and
+  13_29, whose behaviour truth nothing was chosen on.
 - Motion types: the truth spans of the Bandai chains grouped at several cut distances; the
   largest distance that keeps them >= 90 % pure is the setting; the PERFORM chains (one action a
   chain, and mixed chains of five actions) are reported with it.
@@ -71,9 +74,29 @@ def behaviours(bin_path, take, truth, options, picture=None):
             "labels": int(a.group(5)), "behaviours": int(f.group(1)), "seconds": float(f.group(3))}
 
 
+RUN_CHAINS = 5  # PERFORM run chains
+RUN_CLIPS = 3   # clips a run
+
+
+def run_chain_clips(by_action, seed):
+    """One PERFORM run chain: the five actions in a seeded order, the first coming back after
+    the next two, each run RUN_CLIPS clips of its action (even-numbered clips, none used twice)."""
+    rng = random.Random(100 + seed)
+    order = sorted(by_action)
+    rng.shuffle(order)
+    order = order[:3] + [order[0]] + order[3:]
+    pool = {a: rng.sample(by_action[a][0::2], 2 * RUN_CLIPS) for a in by_action}
+    used = dict.fromkeys(by_action, 0)
+    clips = []
+    for a in order:
+        clips += pool[a][used[a]:used[a] + RUN_CLIPS]
+        used[a] += RUN_CLIPS
+    return clips
+
+
 def build_chains(bin_path, data, work):
-    """The Bandai chains (as the benchmark builds them), the PERFORM chains of one action, and two
-    PERFORM chains mixing 3 clips of each of the 5 actions."""
+    """The Bandai chains (as the benchmark builds them), the PERFORM run chains, the PERFORM chains
+    of one action, and two PERFORM chains mixing 3 clips of each of the 5 actions."""
     os.makedirs(work, exist_ok=True)
 
     def chain(name, clips, seed):
@@ -91,16 +114,23 @@ def build_chains(bin_path, data, work):
         clips = [c for a in sorted(by_action) for c in rng.sample(by_action[a][0::2], 3)]
         rng.shuffle(clips)
         mixed.append(chain("perform_mixed_%d" % seed, clips, seed))
-    return bandai, single, mixed
+    runs = [chain("perform_runs_%d" % seed, run_chain_clips(by_action, seed), seed) for seed in range(1, RUN_CHAINS + 1)]
+    return bandai, runs, single, mixed
 
 
-def choose_behaviour_options(bin_path, bandai, jobs):
+def choose_behaviour_options(bin_path, sources, jobs):
+    """Every GRID setting's mean strict and tolerant accuracy per source (a list of chains each),
+    and the best by the mean over sources of their strict means."""
     names = list(GRID)
     settings = [list(itertools.chain(*zip(names, map(str, values)))) for values in itertools.product(*GRID.values())]
 
     def score(options):
-        runs = [behaviours(bin_path, take, truth, options) for take, truth in bandai]
-        return (sum(r["strict"] for r in runs) / len(runs), sum(r["tolerant"] for r in runs) / len(runs))
+        per_source = []
+        for chains in sources:
+            runs = [behaviours(bin_path, take, truth, options) for take, truth in chains]
+            per_source.append((sum(r["strict"] for r in runs) / len(runs), sum(r["tolerant"] for r in runs) / len(runs)))
+        both = tuple(sum(p[i] for p in per_source) / len(per_source) for i in (0, 1))
+        return both + tuple(x for p in per_source for x in p)
 
     with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
         scores = list(pool.map(score, settings))
@@ -143,9 +173,10 @@ def main():
 
 def write_report(a, jobs, work):
     log("chains")
-    bandai, single, mixed = build_chains(a.bin, a.data, os.path.join(work, "chains"))
-    log("behaviour grid: %d settings on %d Bandai chains" % (len(list(itertools.product(*GRID.values()))), len(bandai)))
-    settings, scores, best = choose_behaviour_options(a.bin, bandai, jobs)
+    bandai, runs, single, mixed = build_chains(a.bin, a.data, os.path.join(work, "chains"))
+    log("behaviour grid: %d settings on %d Bandai and %d PERFORM run chains"
+        % (len(list(itertools.product(*GRID.values()))), len(bandai), len(runs)))
+    settings, scores, best = choose_behaviour_options(a.bin, [bandai, runs], jobs)
     chosen = settings[best]
     log("chosen: %s (strict %.1f %%)" % (" ".join(chosen), scores[best][0]))
     held = {}
@@ -195,11 +226,16 @@ def write_report(a, jobs, work):
     L.append("")
     L.append("## Protocol")
     L.append("")
-    L.append("- Behaviour settings: a grid of %d settings (%s) scored by frame accuracy on the %d Bandai chains of the "
+    L.append("- Behaviour settings: a grid of %d settings (%s) scored by frame accuracy on two sources, each weighing "
+             "half (the setting with the best mean of their strict means is chosen): the %d Bandai chains of the "
              "quality benchmark (one chain a style: bow, bye, byebye, guide and walk in a seeded order, flowing, "
-             "0.5 s transitions; the clip labels are the behaviour truth). CMU 86_01 and 13_29, where the figures "
-             "below are reported, were never scored by the grid."
-             % (len(settings), ", ".join("`%s` %s" % (k, "/".join(map(str, v))) for k, v in GRID.items()), len(bandai)))
+             "0.5 s transitions; the clip labels are the behaviour truth), where no activity comes back, and %d PERFORM "
+             "run chains (the five actions as runs of %d clips of one action, rendered with different Efforts, the "
+             "first action coming back after the next two: a second instance of an activity, which the Bandai chains "
+             "never have, so without them the grid could only learn to tell stretches apart). CMU 86_01 and 13_29, "
+             "where the figures below are reported, were never scored by the grid."
+             % (len(settings), ", ".join("`%s` %s" % (k, "/".join(map(str, v))) for k, v in GRID.items()), len(bandai),
+                len(runs), RUN_CLIPS))
     L.append("- Frame accuracy as Krüger et al. (2017) define it: every labelled frame's type, mapped one-to-one to a "
              "truth label by the assignment that agrees on most frames; **strict** counts every frame; **tolerant** "
              "also counts a frame near a truth boundary labelled as either side (the annotator's end window where "
@@ -211,12 +247,16 @@ def write_report(a, jobs, work):
              % ("/".join(map(str, TYPE_DISTANCES)), round(PURITY_BAR * 100)))
     L.append("- Caveat, honestly: the method's design (activity descriptors, nearest-moment typing) was revised "
              "while looking at 86_01 and 13_29 during development; only the numeric settings were chosen by the "
-             "protocol above.")
+             "protocol above. The PERFORM run chains joined the grid after a held-out take showed what the Bandai "
+             "chains miss: 86_01's two punch stretches were typed apart at the Bandai-chosen settings, and that a "
+             "type scale of 1.25 with the 1.5 s window would merge them was known before the run chains were built "
+             "(at the grid's choice below they stay apart). The run chains, their recipe and the equal weighting "
+             "were fixed before the grid was run on them.")
     L.append("")
     L.append("## Behaviours on CMU 86_01 and 13_29 (held out)")
     L.append("")
-    L.append("Chosen on the Bandai chains: `%s` (mean strict %.1f %%, tolerant %.1f %% there)."
-             % (" ".join(chosen), scores[best][0], scores[best][1]))
+    L.append("Chosen on the clip chains: `%s` (strict / tolerant %.1f / %.1f %% on the Bandai chains, %.1f / %.1f %% "
+             "on the PERFORM run chains)." % ((" ".join(chosen),) + scores[best][2:6]))
     L.append("")
     L.append("| take | behaviours | types (labels) | strict | tolerant | time | code defaults: strict / tolerant |")
     L.append("|---|---|---|---|---|---|---|")
@@ -225,6 +265,12 @@ def write_report(a, jobs, work):
                  % (name, r["behaviours"], r["types"], r["labels"], r["strict"], r["tolerant"], r["seconds"],
                     d["strict"], d["tolerant"]))
     L.append("")
+    L.append("`labanseg behaviours`, the editor's behaviours row and `labanseg eval` use these settings (the code "
+             "defaults, `BehaviourOptions`). `lma` keeps whole the behaviours found at the settings it was tuned and "
+             "benchmarked with, the Bandai-only choice (`--window-s 1.5 --type-scale 1 --refine-s 2`, "
+             "`lma_behaviour_options()`): with these newer ones it did worse held out (docs/benchmark.md, row "
+             "`lma_regridded_behaviours`).")
+    L.append("")
     L.append("For reference, Krüger et al. (2017) report 90 % strict and 99 % tolerant on the 14 CMU subject-86 "
              "trials (HACA 79 % / 92 %), under 15 s a take in Matlab. The time above is `find_behaviours` alone "
              "(the take is loaded already), one thread.")
@@ -232,12 +278,16 @@ def write_report(a, jobs, work):
     for name, (_, _, picture) in held.items():
         L.append("![%s: novelty, behaviours by type, truth](images/%s)" % (name, os.path.basename(picture)))
         L.append("")
-    L.append("### The grid's best settings on the Bandai chains")
+    L.append("### The grid's best settings on the clip chains")
     L.append("")
-    L.append("| setting | strict | tolerant |")
-    L.append("|---|---|---|")
-    for k in sorted(range(len(settings)), key=lambda k: -scores[k][0])[:8]:
-        L.append("| `%s` | %.1f %% | %.1f %% |" % (" ".join(settings[k]), scores[k][0], scores[k][1]))
+    L.append("| setting | mean strict | Bandai strict / tolerant | PERFORM runs strict / tolerant |")
+    L.append("|---|---|---|---|")
+    for k in sorted(range(len(settings)), key=lambda k: (-scores[k][0], k))[:8]:
+        L.append("| `%s` | %.1f %% | %.1f / %.1f %% | %.1f / %.1f %% |" % ((" ".join(settings[k]), scores[k][0]) + scores[k][2:6]))
+    L.append("")
+    original = max(range(len(settings)), key=lambda k: (scores[k][2], -k))
+    L.append("Scored on the Bandai chains alone (the protocol before the run chains), the grid would choose `%s` "
+             "(Bandai %.1f / %.1f %%, PERFORM runs %.1f / %.1f %%)." % ((" ".join(settings[original]),) + scores[original][2:6]))
     L.append("")
     L.append("## Motion types on the clip chains")
     L.append("")

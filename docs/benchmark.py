@@ -42,13 +42,17 @@ BEHAVIOUR_GATE = dict(UNEXPLAINED_BEHAVIOURS, behaviour_min_peak_speed=2.0)
 # The same, with each whole behaviour less a transition at each end where it meets another
 # (behaviour_trim_s); the start is no trim, where lma_unexplained_behaviours starts.
 TRIMMED_BEHAVIOURS = dict(UNEXPLAINED_BEHAVIOURS, behaviour_trim_s=0.0)
+# The behaviours lma keeps whole at the behaviour grid's choice once PERFORM run chains joined it
+# (docs/behaviours.md: activity window 1 s, type scale 1.25, refinement 3 s) instead of its
+# choice on the Bandai chains alone (1.5 s, 1, 2 s, pinned in every other row).
+REGRIDDED_BEHAVIOURS = {"behaviour_window_s": 1.0, "behaviour_type_scale": 1.25, "behaviour_refine_s": 3.0}
 
 
-def freed_row(name, start, description):
+def freed_row(name, start, description, pinned=None):
     """A row with learned pair weights whose `start` options (off in every other row) the tuner
-    may move; calibration and the length prior held off."""
-    return (name, start, ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH), "--free",
-                          ",".join(start)], description)
+    may move; `pinned` options are set and held; calibration and the length prior held off."""
+    return (name, dict(start, **(pinned or {})), ["--learn-pair-weights", "--fixed", ",".join(NO_CALIBRATION + NO_LENGTH),
+                                                  "--free", ",".join(start)], description)
 
 
 VARIANTS = [
@@ -78,6 +82,11 @@ VARIANTS = [
               "as `lma_unexplained_behaviours`, and a behaviour kept whole is one motion less `behaviour_trim_s` "
               "at each end where it meets another behaviour (the transition between two activities belongs to "
               "neither)"),
+    freed_row("lma_regridded_behaviours", TRIMMED_BEHAVIOURS,
+              "as `lma_trimmed_behaviours`, with the behaviours it keeps whole found at the behaviour grid's "
+              "choice once PERFORM run chains joined it (activity window 1 s, type scale 1.25, refinement 3 s; "
+              "docs/behaviours.md) instead of its choice on the Bandai chains alone (1.5 s, 1, 2 s)",
+              pinned=REGRIDDED_BEHAVIOURS),
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).

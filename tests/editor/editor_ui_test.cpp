@@ -627,8 +627,9 @@ TEST_CASE("docs: editor screenshots") {
 }
 
 // docs/images/editor_types_86_01.png (docs/editor.md, "Motion types and behaviours"): 86_01 with
-// the default method, the two largest motion types of the merged row accepted and named after
-// the 86_01.motions.csv label they overlap most, one state per type. Written only when
+// the default method, the (up to) two largest motion types of more than one proposal in the
+// merged row accepted and named after the 86_01.motions.csv label they overlap most, one state
+// per type. Written only when
 // LABANSEG_DOCS_DIR is set:
 //   LABANSEG_DOCS_DIR=docs xvfb-run -a -s "-screen 0 1600x900x24"
 //   build/tests/editor/editor_ui_tests --test-case="docs: editor types*"

@@ -15,6 +15,7 @@
 #include "labanseg/authoring/io/take_roles.h"
 #include "labanseg/authoring/segmentation/activity_change.h"
 #include "labanseg/authoring/segmentation/behaviours.h"
+#include "labanseg/authoring/segmentation/lma_segmenter.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "test_data.h"
 
@@ -185,7 +186,7 @@ TEST_CASE("lma: a behaviour the decoder chose few motions in, or left mostly une
   const auto lma = make_method("lma");
   const std::vector<Segment> motions =
       lma->segment(input, resolve_params(*lma, {{"behaviour_motions", -1.0}, {"behaviour_unexplained", 0.0}}));
-  const std::vector<Behaviour> behaviours = find_behaviours(take.tracks).behaviours;
+  const std::vector<Behaviour> behaviours = find_behaviours(take.tracks, lma_behaviour_options()).behaviours;
   REQUIRE(behaviours.size() >= 5);  // walk, jump, walk, punch, walk, kick, punch (docs/behaviours.md)
   auto touches = [](const Segment& s, const Behaviour& b) {
     return s.start_frame30 <= b.end_frame30 && s.end_frame30 >= b.start_frame30;
@@ -261,7 +262,7 @@ TEST_CASE("lma: a whole behaviour's own activity gate keeps a slow bow whole tha
   bow.tracks = make_body_tracks(bow.take, take_roles(bow.take));
   const SegmentationInput input = input_of(bow, *model);
   const auto lma = make_method("lma");
-  const std::vector<Behaviour> behaviours = find_behaviours(bow.tracks).behaviours;
+  const std::vector<Behaviour> behaviours = find_behaviours(bow.tracks, lma_behaviour_options()).behaviours;
   REQUIRE(!behaviours.empty());
   auto kept_whole = [&](double gate) {
     return whole_behaviour_starts(
@@ -293,7 +294,7 @@ TEST_CASE("lma: a whole behaviour less behaviour_trim_s is the behaviour less it
   const Take86_01 t;
   if (!t.ready()) return;
   const auto lma = make_method("lma");
-  const std::vector<Behaviour> behaviours = find_behaviours(t.take.tracks).behaviours;
+  const std::vector<Behaviour> behaviours = find_behaviours(t.take.tracks, lma_behaviour_options()).behaviours;
   auto run = [&](double trim_s) { return lma->segment(t.input, resolve_params(*lma, {{"behaviour_trim_s", trim_s}})); };
   const std::vector<Segment> full = run(0.0), trimmed = run(0.5);
   const int trim = 15, last_frame = t.take.tracks.frame_count() - 1;  // 0.5 s at 30 Hz

@@ -169,6 +169,16 @@ class ScoredLmaMethod : public SegmentationMethod {
                 "when >= 0: a behaviour is kept whole only when its fastest limb reaches this speed "
                 "somewhere in it (a slow style's whole bow or wave need not reach a short motion's "
                 "peak); -1 = the decoder's activity gate (min_peak_speed)"});
+    // The behaviours lma keeps whole (behaviours.h); the defaults are lma_behaviour_options()'s.
+    const BehaviourOptions b = lma_behaviour_options();
+    held_fixed({"behaviour_window_s", b.activity_window_frames / 30.0, 0.5, 3.0, 0.5, "s",
+                "the behaviours lma keeps whole: the activity window (what the body repeats around a frame) "
+                "their novelty and types compare"});
+    held_fixed({"behaviour_type_scale", b.type_scale, 0.5, 3.0, 0.25, "times an activity's own repetition distance",
+                "the behaviours lma keeps whole: neighbouring stretches closer than this are one behaviour"});
+    held_fixed({"behaviour_refine_s", b.refine_frames / 30.0, 0.0, 4.0, 1.0, "s",
+                "the behaviours lma keeps whole: how far a boundary may move from its novelty peak to where "
+                "the two activities split the frames best; 0 = at the peak"});
     return specs;
   }
 
@@ -635,43 +645,49 @@ class ScoredLmaMethod : public SegmentationMethod {
   static constexpr int kBehaviourMinGapFrames = 60;     // 2 s: the closest two activity changes
   static constexpr int kBehaviourMaxFrames = 600;       // 20 s: the longest behaviour candidate
 
-  // A value computed from a take's frames only (cached_for_take).
+  // A value computed from a take's frames and up to three settings (cached_for_take).
+  using SettingsKey = std::array<double, 3>;
   template <typename T>
   struct TakeEntry {
     const BodyTracks* tracks = nullptr;
     std::size_t frames = 0;
     double fingerprint = 0.0;
+    SettingsKey settings{};
     std::shared_ptr<const T> value;
   };
 
   // The take's novelty curve (cached per track: it depends on the frames only).
   std::shared_ptr<const std::vector<double>> novelty_for(const BodyTracks& tracks) const {
-    return cached_for_take(tracks, novelty_cache_, [&tracks] {
+    return cached_for_take(tracks, {}, novelty_cache_, [&tracks] {
       return activity_novelty(pose_descriptors(tracks), kBehaviourHalfWidthFrames);
     });
   }
 
-  // The take's behaviours with their shipped options (cached per track, as the novelty).
-  std::shared_ptr<const BehaviourSegmentation> behaviours_for(const BodyTracks& tracks) const {
-    return cached_for_take(tracks, behaviour_cache_, [&tracks] { return find_behaviours(tracks); });
+  // The take's behaviours at lma's behaviour settings (cached per track and settings).
+  std::shared_ptr<const BehaviourSegmentation> behaviours_for(const BodyTracks& tracks, const MethodParams& params) const {
+    const BehaviourOptions options = lma_behaviour_options(params);
+    const SettingsKey settings = {double(options.activity_window_frames), options.type_scale, double(options.refine_frames)};
+    return cached_for_take(tracks, settings, behaviour_cache_, [&] { return find_behaviours(tracks, options); });
   }
 
-  // What `compute` makes of `tracks`, kept in `cache` for the last kTakeEntries takes (the
-  // tuner segments the same takes many times); a take is known by its address, length and a
-  // fingerprint of its frames (a new take at a reused address differs in it).
+  // What `compute` makes of `tracks` at `settings`, kept in `cache` for the last kTakeEntries
+  // takes and settings (the tuner segments the same takes many times); a take is known by its
+  // address, length and a fingerprint of its frames (a new take at a reused address differs in it).
   template <typename T, typename Compute>
-  std::shared_ptr<const T> cached_for_take(const BodyTracks& tracks, std::vector<TakeEntry<T>>& cache,
-                                           Compute compute) const {
+  std::shared_ptr<const T> cached_for_take(const BodyTracks& tracks, const SettingsKey& settings,
+                                           std::vector<TakeEntry<T>>& cache, Compute compute) const {
     double print = 0.0;
     for (std::size_t f = 0; f < tracks.body.size(); f += 97) {
       print += double(tracks.body[f][JointRole::kRightWrist].x) * 1.3 + double(tracks.body[f][JointRole::kHead].y);
     }
     std::lock_guard<std::mutex> lock(cache_mutex_);
     for (const TakeEntry<T>& e : cache) {
-      if (e.tracks == &tracks && e.frames == tracks.body.size() && e.fingerprint == print) return e.value;
+      if (e.tracks == &tracks && e.frames == tracks.body.size() && e.fingerprint == print && e.settings == settings) {
+        return e.value;
+      }
     }
     auto value = std::make_shared<const T>(compute());
-    cache.push_back({&tracks, tracks.body.size(), print, value});
+    cache.push_back({&tracks, tracks.body.size(), print, settings, value});
     if (cache.size() > kTakeEntries) cache.erase(cache.begin());
     return value;
   }
@@ -778,7 +794,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     const double unexplained = param(params, "behaviour_unexplained");
     if ((most < 0.0 && unexplained <= 0.0) || limbs.empty()) return;
     const BodyTracks& tracks = require_tracks(input, name());
-    const std::shared_ptr<const BehaviourSegmentation> found = behaviours_for(tracks);
+    const std::shared_ptr<const BehaviourSegmentation> found = behaviours_for(tracks, params);
     if (found->behaviours.empty()) return;
     const LmaOptions options = limb_analysis_options(input, params, tracks);
     const std::vector<std::vector<double>> speeds = limb_speeds(tracks, limbs, options);
@@ -871,7 +887,7 @@ class ScoredLmaMethod : public SegmentationMethod {
   void behaviour_effort(const SegmentationInput& input, Segment& segment) const {
     const BodyTracks& tracks = *input.tracks;
     const std::shared_ptr<const StretchEfforts> known =
-        cached_for_take(tracks, stretch_efforts_, [] { return StretchEfforts{}; });
+        cached_for_take(tracks, {}, stretch_efforts_, [] { return StretchEfforts{}; });
     const StretchEfforts::Key key{input.effort_model, segment.limb, segment.start_frame30, segment.end_frame30};
     std::lock_guard<std::mutex> lock(known->mutex);
     auto it = known->by_span.find(key);
@@ -992,6 +1008,22 @@ class ScoredLmaMethod : public SegmentationMethod {
 };
 
 }  // namespace
+
+BehaviourOptions lma_behaviour_options() {
+  BehaviourOptions options;
+  options.activity_window_frames = 45;  // 1.5 s
+  options.type_scale = 1.0;
+  options.refine_frames = 60;  // 2 s
+  return options;
+}
+
+BehaviourOptions lma_behaviour_options(const MethodParams& params) {
+  BehaviourOptions options = lma_behaviour_options();
+  options.activity_window_frames = static_cast<int>(std::lround(param(params, "behaviour_window_s") * 30.0));
+  options.type_scale = param(params, "behaviour_type_scale");
+  options.refine_frames = static_cast<int>(std::lround(param(params, "behaviour_refine_s") * 30.0));
+  return options;
+}
 
 LmaOptions lma_options(const MethodParams& params, int threads) {
   LmaOptions o;

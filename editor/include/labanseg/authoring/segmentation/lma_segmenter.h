@@ -9,6 +9,7 @@
 #include <exception>
 #include <vector>
 
+#include "labanseg/authoring/segmentation/behaviours.h"
 #include "labanseg/authoring/segmentation/pair_score.h"
 #include "labanseg/authoring/segmentation/segmentation.h"
 #include "labanseg/runtime/boundary_detector.h"
@@ -115,6 +116,17 @@ std::size_t warm_limb_lma(const EffortModel& model, const std::vector<LimbFrame>
 // The options an LMA method's parameters (dense, sigma_frames, rise_threshold,
 // pruned_speed_threshold; see `labanseg segment --method lma-paper`) stand for.
 LmaOptions lma_options(const MethodParams& params, int threads);
+
+// The behaviours `lma` keeps whole (behaviour_unexplained), by default: the settings its
+// parameters were tuned and benchmarked with (docs/benchmark.md), window 1.5 s, type scale 1,
+// refinement 2 s, the behaviour grid's choice on the Bandai chains alone. BehaviourOptions'
+// defaults moved when PERFORM run chains joined the grid (docs/behaviours.md); with them `lma`
+// did worse held out (docs/benchmark.md, row lma_regridded_behaviours: mean 0.07 -> -0.00,
+// cmu86 0.00 -> -0.31), so it keeps these.
+BehaviourOptions lma_behaviour_options();
+// The same at lma's parameters behaviour_window_s, behaviour_type_scale and behaviour_refine_s
+// (resolved: every lma parameter present).
+BehaviourOptions lma_behaviour_options(const MethodParams& params);
 
 // The `lma` method's per-limb analyses for the heatmap picture (method_lma.cpp): the pruned
 // search of every selected limb with its band holding the pair score (pair_score.h) rescaled
