@@ -192,6 +192,14 @@ TEST_CASE("fbx: malformed and unusable files give one line naming the file and t
   REQUIRE(binary.size() > 1000);
   std::string old_version = binary;
   old_version[23] = static_cast<char>(6100 & 0xff), old_version[24] = static_cast<char>(6100 >> 8);
+  // A connection of an object to itself (Assimp would recurse until the stack overflows; found
+  // by the fuzzer in an ASCII file): the first "C" record S "OO", L child, L parent gets its
+  // child's id as parent.
+  std::string self_parent = binary;
+  const std::string oo("S\x02\0\0\0OOL", 8);
+  const std::size_t link = self_parent.find(oo);
+  REQUIRE(link != std::string::npos);
+  self_parent.replace(link + oo.size() + 9, 8, self_parent.substr(link + oo.size(), 8));
   const std::string damaged[][2] = {
       {"", "not an FBX file"},
       {"hello", "not an FBX file"},
@@ -199,6 +207,7 @@ TEST_CASE("fbx: malformed and unusable files give one line naming the file and t
       {binary.substr(0, binary.size() / 2), "FBX binary: "},
       {binary.substr(0, 200), "FBX binary: "},
       {old_version, "FBX binary version 6100 is not supported"},
+      {self_parent, "closes a cycle (an object would be its own ancestor)"},
   };
   for (const auto& d : damaged) {
     const std::string what = error_of([&] { parse_fbx(d[0], "damaged.fbx"); });
@@ -207,6 +216,28 @@ TEST_CASE("fbx: malformed and unusable files give one line naming the file and t
     CHECK(what.find(d[1]) != std::string::npos);
     CHECK(what.find('\n') == std::string::npos);
   }
+  // The same in an ASCII file, and a cycle of two: an object's parent made its child too.
+  std::string ascii;
+  {
+    std::ifstream in(fixture("rig_wave_zup_m.fbx"), std::ios::binary);
+    ascii.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t line = ascii.find("C: \"OO\",");
+  REQUIRE(line != std::string::npos);
+  const std::size_t comma = ascii.find(',', line + 8), end = ascii.find('\n', line);
+  const std::string child = ascii.substr(line + 8, comma - line - 8), parent = ascii.substr(comma + 1, end - comma - 1);
+  std::string ascii_self = ascii, ascii_two = ascii;
+  ascii_self.replace(comma + 1, end - comma - 1, child);
+  ascii_two.insert(end + 1, "\tC: \"OO\"," + parent + "," + child + "\n");
+  for (const std::string* bytes : {&ascii_self, &ascii_two}) {
+    const std::string what = error_of([&] { parse_fbx(*bytes, "damaged.fbx"); });
+    INFO(what);
+    CHECK(what.rfind("damaged.fbx: byte ", 0) == 0);
+    CHECK(what.find("closes a cycle") != std::string::npos);
+  }
+  // The undamaged files have no cycle.
+  CHECK(error_of([&] { parse_fbx(ascii, "good.fbx"); }).empty());
+  CHECK(error_of([&] { parse_fbx(binary, "good.fbx"); }).empty());
 }
 
 TEST_CASE("fbx: the sample budget refuses a stack too long to resample") {

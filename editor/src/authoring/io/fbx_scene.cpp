@@ -11,6 +11,7 @@
 #include <assimp/scene.h>  // with metadata.h, which does not compile on its own
 #include <assimp/Importer.hpp>
 
+#include "fbx_connections.h"
 #include "labanseg/authoring/io/input_error.h"
 
 namespace labanseg {
@@ -165,6 +166,14 @@ FbxScene::FbxScene(const std::string& bytes, const std::string& path)
                                           std::to_string(version_) +
                                           ") is not supported (this reader takes FBX 7.x)");
     }
+  }
+  // Assimp follows the connections recursively: a cycle would overflow the stack.
+  const std::vector<FbxConnection> connections = fbx_connections(bytes, binary_, version_);
+  if (const FbxConnection* c = fbx_connection_cycle(connections)) {
+    throw InputError::at_byte(path, c->offset,
+                              "FBX connection of object " + std::to_string(c->child) + " to " +
+                                  std::to_string(c->parent) +
+                                  " closes a cycle (an object would be its own ancestor)");
   }
 
   importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, true);

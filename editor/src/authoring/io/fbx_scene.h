@@ -7,6 +7,9 @@
 // - the header: binary "Kaydara FBX Binary  \0" with a version 7000..7999 (FBX 2011..2020), or
 //   ASCII text whose FBXVersion, when it states one, is 7000..7999. FBX 6.x and older, and
 //   anything that is neither, are refused with the version found.
+// - the object connections: a cycle (an object its own ancestor) is refused with the byte offset
+//   of the connection that closes it (fbx_connections.h; Assimp would recurse until the stack
+//   overflows).
 // Import settings: pivots preserved (each pre/post-rotation, pivot and offset becomes a helper
 // node "<name>_$AssimpFbx$_<part>", see fbx_loader.cpp for how they are folded back), empty
 // animation curves kept (a bone whose curves equal its rest pose still counts as animated),
