@@ -326,3 +326,46 @@ TEST_CASE("lma: a whole behaviour less behaviour_trim_s is the behaviour less it
   }
   CHECK(motions_full == motions_trimmed);
 }
+
+TEST_CASE("lma: the behaviours it keeps whole are found at its own behaviour settings") {
+  LABANSEG_REQUIRE_SHARED_DATA();
+  const Take86_01 t;
+  if (!t.ready()) return;
+  const auto lma = make_method("lma");
+  // Shipped, lma reads lma_behaviour_options(), not BehaviourOptions' newer defaults.
+  const BehaviourOptions shipped = lma_behaviour_options(resolve_params(*lma, {}));
+  CHECK(shipped.activity_window_frames == lma_behaviour_options().activity_window_frames);
+  CHECK(shipped.type_scale == lma_behaviour_options().type_scale);
+  CHECK(shipped.refine_frames == lma_behaviour_options().refine_frames);
+  // At the behaviour grid's newer choice (row lma_regridded_behaviours), untrimmed.
+  const MethodParams regridded = resolve_params(
+      *lma, {{"behaviour_window_s", 1.0}, {"behaviour_type_scale", 1.25}, {"behaviour_refine_s", 3.0}, {"behaviour_trim_s", 0.0}});
+  const BehaviourOptions newer = lma_behaviour_options(regridded);
+  CHECK(newer.activity_window_frames == 30);
+  CHECK(newer.type_scale == 1.25);
+  CHECK(newer.refine_frames == 90);
+  const std::vector<Behaviour> at_newer = find_behaviours(t.take.tracks, newer).behaviours;
+  const std::vector<Behaviour> at_shipped = find_behaviours(t.take.tracks, shipped).behaviours;
+  const std::vector<Segment> segments = lma->segment(t.input, regridded);
+  // Some behaviour kept whole has a span only the newer settings give (86_01's boundaries move
+  // by up to 0.37 s between the two): the segmentation read the parameters, not a cached
+  // behaviour set of the shipped ones.
+  auto shipped_gives = [&](const Behaviour& b) {
+    return std::any_of(at_shipped.begin(), at_shipped.end(), [&](const Behaviour& o) {
+      return o.start_frame30 == b.start_frame30 && o.end_frame30 == b.end_frame30;
+    });
+  };
+  int only_newer = 0;
+  for (const Behaviour& b : at_newer) {
+    if (holds_behaviour(segments, b) && !shipped_gives(b)) ++only_newer;
+  }
+  MESSAGE("86_01 at the newer behaviour settings: " << whole_behaviour_starts(segments, at_newer).size()
+                                                    << " behaviours kept whole, " << only_newer << " of spans the shipped settings do not give");
+  CHECK(only_newer >= 1);
+  // Segmenting at the shipped settings again gives the shipped behaviours back (the cache is
+  // keyed by the settings).
+  const std::vector<Segment> again = lma->segment(t.input, resolve_params(*lma, {{"behaviour_trim_s", 0.0}}));
+  for (const Behaviour& b : at_newer) {
+    if (!shipped_gives(b)) CHECK_FALSE(holds_behaviour(again, b));
+  }
+}
