@@ -174,6 +174,9 @@ TEST_CASE("fbx: malformed and unusable files give one line naming the file and t
       {"bad_no_skeleton.fbx", "no skeleton and no animation"},
       {"bad_version_6100.fbx", "FBX ASCII version 6.1 (6100) is not supported"},
       {"bad_truncated_ascii.fbx", "FBX ASCII: "},
+      // rig_two_stacks_yup_cm.fbx as the fuzzer mutated it (487 lines of its objects erased):
+      // an assertion inside Assimp that aborted the process (fbx_scene.cpp).
+      {"bad_assimp_assert.fbx", "FBX ASCII: internal check failed"},
   };
   for (const Case& c : cases) {
     const std::string what = error_of([&] { load_take(fixture(c.file)); });

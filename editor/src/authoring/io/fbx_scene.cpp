@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 #include <assimp/config.h>
 #include <assimp/scene.h>  // with metadata.h, which does not compile on its own
@@ -13,6 +15,17 @@
 
 #include "fbx_connections.h"
 #include "labanseg/authoring/io/input_error.h"
+
+// Debian's Assimp 5.2 is built with its assertions on, and a failed one aborts the process (a
+// hostile FBX reached FBXConverter.cpp's ai_assert(false), found by tests/fuzz/fuzz_fbx.cpp).
+// This definition takes the place of the library's: a failed assertion becomes the import
+// error (an exception) Assimp's ReadFile already catches, so the file is refused with a message instead.
+namespace Assimp {
+void aiAssertViolation(const char* failed_expression, const char* file, int line) {
+  throw std::runtime_error(std::string("internal check failed (") + failed_expression + " at " + file + ":" +
+                           std::to_string(line) + ")");
+}
+}  // namespace Assimp
 
 namespace labanseg {
 namespace {
