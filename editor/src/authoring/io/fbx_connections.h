@@ -22,8 +22,8 @@ struct FbxConnection {
 // list there: Assimp reports the malformed file itself.
 std::vector<FbxConnection> fbx_connections(const std::string& bytes, bool binary, int version);
 
-// The first connection (in file order) that closes a cycle of child -> parent links, or
-// nullptr when they form none.
+// A connection that closes a cycle of child -> parent links (the first the depth-first search
+// meets, not necessarily the first in file order), or nullptr when they form none.
 const FbxConnection* fbx_connection_cycle(const std::vector<FbxConnection>& connections);
 
 }  // namespace labanseg

@@ -19,7 +19,7 @@
 // Debian's Assimp 5.2 is built with its assertions on, and a failed one aborts the process (a
 // hostile FBX reached FBXConverter.cpp's ai_assert(false), found by tests/fuzz/fuzz_fbx.cpp).
 // This definition takes the place of the library's: a failed assertion becomes the import
-// error (an exception) Assimp's ReadFile already catches, so the file is refused with a message instead.
+// error (an exception) Assimp's ReadFile already catches, so the file is refused with a message.
 namespace Assimp {
 void aiAssertViolation(const char* failed_expression, const char* file, int line) {
   throw std::runtime_error(std::string("internal check failed (") + failed_expression + " at " + file + ":" +
