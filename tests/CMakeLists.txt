@@ -33,6 +33,8 @@ if(LABANSEG_BUILD_EDITOR)
     add_test(NAME authoring_${concern}_tests COMMAND authoring_${concern}_tests)
   endfunction()
   labanseg_concern_tests(io labanseg::io nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+  # isolated_call_test reads the io concern's private header (editor/src/authoring/io).
+  target_include_directories(authoring_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/editor/src/authoring/io)
   labanseg_concern_tests(picture labanseg::picture PkgConfig::STB)
   labanseg_concern_tests(effort labanseg::effort)
   labanseg_concern_tests(segmentation labanseg::segmentation labanseg::effort)

@@ -243,6 +243,41 @@ TEST_CASE("fbx: malformed and unusable files give one line naming the file and t
   CHECK(error_of([&] { parse_fbx(binary, "good.fbx"); }).empty());
 }
 
+namespace {
+
+// An ASCII FBX of `depth` Null models, each the child of the one before.
+std::string nested_nulls(int depth) {
+  std::string fbx =
+      "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n"
+      "\tFBXVersion: 7400\n}\nObjects:  {\n";
+  for (int i = 0; i < depth; ++i) {
+    fbx += "\tModel: " + std::to_string(1000 + i) + ", \"Model::N" + std::to_string(i) +
+           "\", \"Null\" {\n\t}\n";
+  }
+  fbx += "}\nConnections:  {\n\tC: \"OO\",1000,0\n";
+  for (int i = 1; i < depth; ++i) {
+    fbx += "\tC: \"OO\"," + std::to_string(1000 + i) + "," + std::to_string(999 + i) + "\n";
+  }
+  return fbx + "}\n";
+}
+
+}  // namespace
+
+TEST_CASE("fbx: a file that crashes Assimp is refused, and the process goes on") {
+  // Assimp 5.2 converts the node tree recursively: 30000 nested nodes (1.9 MB) overflow its
+  // stack (seen at 10000 in a Release build). The read runs in a child process first
+  // (fbx_scene.h), so this is an error naming the signal, not a crash of the test.
+  const std::string what = error_of([] { parse_fbx(nested_nulls(30000), "deep.fbx"); });
+  INFO(what);
+  CHECK(what.rfind("deep.fbx: FBX ASCII: Assimp crashed reading the file (signal ", 0) == 0);
+  CHECK(what.find("it is corrupt or holds something Assimp 5.2 cannot read") != std::string::npos);
+  // A shallow tree of the same shape reads, and is refused for what it lacks.
+  CHECK(error_of([] { parse_fbx(nested_nulls(30), "shallow.fbx"); }).find("no skeleton") !=
+        std::string::npos);
+  // The reader still works after the child died.
+  CHECK(error_of([] { load_take(fixture("rig_wave_zup_m.fbx")); }).empty());
+}
+
 TEST_CASE("fbx: the sample budget refuses a stack too long to resample") {
   std::ifstream in(fixture("rig_two_stacks_yup_cm.fbx"), std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});

@@ -14,6 +14,7 @@
 #include <assimp/Importer.hpp>
 
 #include "fbx_connections.h"
+#include "isolated_call.h"
 #include "labanseg/authoring/io/input_error.h"
 
 // Debian's Assimp 5.2 is built with its assertions on, and a failed one aborts the process (a
@@ -141,6 +142,66 @@ double stated_rate(const aiScene& scene) {
   return kRates[m];
 }
 
+
+// The import settings listed in fbx_scene.h, then the read (nullptr: Assimp's error string says
+// why).
+const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& bytes) {
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, true);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_OPTIMIZE_EMPTY_ANIMATION_CURVES, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_MATERIALS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_TEXTURES, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_CAMERAS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_LIGHTS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ALL_GEOMETRY_LAYERS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_REMOVE_EMPTY_BONES, false);
+  return importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, "fbx");
+}
+
+// Assimp's error for a file it refused, on one line ("Assimp could not read the file" when it
+// gave none).
+std::string one_line(std::string message) {
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  std::replace(message.begin(), message.end(), '\r', ' ');
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  return message.empty() ? "Assimp could not read the file" : message;
+}
+
+// Reads the bytes in a child process first (isolated_call.h): a file Assimp refuses, crashes or
+// hangs on is refused from there, so only a read known to succeed runs in this process (and
+// Assimp's leaks on the way out of a failed read stay in the child).
+void read_in_child_first(const std::string& bytes, const std::string& path, bool binary) {
+  const double deadline_s = fbx_read_deadline_s(bytes.size());
+  const IsolatedOutcome child = call_isolated(
+      [&bytes](std::string& message) {
+        Assimp::Importer importer;
+        if (read_with_assimp(importer, bytes) != nullptr) return true;
+        message = importer.GetErrorString();
+        return false;
+      },
+      deadline_s);
+  const std::string kind = binary ? "FBX binary: " : "FBX ASCII: ";
+  switch (child.kind) {
+    case IsolatedOutcome::Kind::kFinished:
+      if (child.value) return;
+      throw InputError::in_file(path, kind + one_line(child.message));
+    case IsolatedOutcome::Kind::kCrashed:
+      throw InputError::in_file(path, kind + "Assimp crashed reading the file (" + child.detail +
+                                          "); it is corrupt or holds something Assimp 5.2 "
+                                          "cannot read");
+    case IsolatedOutcome::Kind::kTimedOut: {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "Assimp did not finish reading the file within %.1f s (the limit for %.1f "
+                    "MiB); it is corrupt or makes Assimp loop",
+                    deadline_s, static_cast<double>(bytes.size()) / (1 << 20));
+      throw InputError::in_file(path, kind + text);
+    }
+    case IsolatedOutcome::Kind::kNoChild:
+      throw InputError::in_file(path, kind + "could not start the guarded read (" +
+                                          child.detail + "); try again with more memory free");
+  }
+}
+
 }  // namespace
 
 FbxScene::FbxScene(const std::string& bytes, const std::string& path)
@@ -189,27 +250,15 @@ FbxScene::FbxScene(const std::string& bytes, const std::string& path)
                                   " closes a cycle (an object would be its own ancestor)");
   }
 
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, true);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_OPTIMIZE_EMPTY_ANIMATION_CURVES, false);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_MATERIALS, false);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_TEXTURES, false);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_CAMERAS, false);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_LIGHTS, false);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ALL_GEOMETRY_LAYERS, false);
-  importer_->SetPropertyBool(AI_CONFIG_IMPORT_REMOVE_EMPTY_BONES, false);
+  read_in_child_first(bytes, path, binary_);
   try {
-    scene_ = importer_->ReadFileFromMemory(bytes.data(), bytes.size(), 0, "fbx");
+    scene_ = read_with_assimp(*importer_, bytes);
   } catch (const std::exception& e) {  // Assimp catches its own; this is a second net
     throw InputError::in_file(path, std::string("FBX: ") + e.what());
   }
-  if (scene_ == nullptr) {
-    std::string message = importer_->GetErrorString();
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    std::replace(message.begin(), message.end(), '\r', ' ');
-    while (!message.empty() && message.back() == ' ') message.pop_back();
-    if (message.empty()) message = "Assimp could not read the file";
-    throw InputError::in_file(path,
-                              "FBX " + std::string(binary_ ? "binary" : "ASCII") + ": " + message);
+  if (scene_ == nullptr) {  // the child read it: only a nondeterministic Assimp gets here
+    throw InputError::in_file(path, std::string(binary_ ? "FBX binary: " : "FBX ASCII: ") +
+                                        one_line(importer_->GetErrorString()));
   }
   if (scene_->mRootNode == nullptr) throw InputError::in_file(path, "FBX file has no node tree");
   conventions_ = read_conventions(*scene_, path);

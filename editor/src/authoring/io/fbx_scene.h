@@ -10,6 +10,9 @@
 // - the object connections: a cycle (an object its own ancestor) is refused with the byte offset
 //   of the connection that closes it (fbx_connections.h; Assimp would recurse until the stack
 //   overflows).
+// - Assimp itself: the file is read in a forked child process first (isolated_call.h). If Assimp
+//   refuses it there (its message), crashes (the signal) or runs past fbx_read_deadline_s, the
+//   file is refused with what happened; only a read that succeeded is repeated in this process.
 // Import settings: pivots preserved (each pre/post-rotation, pivot and offset becomes a helper
 // node "<name>_$AssimpFbx$_<part>", see fbx_loader.cpp for how they are folded back), empty
 // animation curves kept (a bone whose curves equal its rest pose still counts as animated),
@@ -31,6 +34,12 @@ namespace labanseg {
 
 // Larger files are refused before parsing (Assimp holds the whole file and its DOM in memory).
 constexpr std::size_t kFbxMaxBytes = std::size_t(512) << 20;  // 512 MiB
+
+// How long Assimp may take to read a file of `bytes` before it counts as hung, seconds: 5 s,
+// plus 0.5 s per MiB (Assimp reads the fixtures at well over 10 MiB/s; 261 s at kFbxMaxBytes).
+inline double fbx_read_deadline_s(std::size_t bytes) {
+  return 5.0 + 0.5 * static_cast<double>(bytes) / (1 << 20);
+}
 
 // The file's coordinate conventions, mapped onto the take's (take.h: Y up, right-handed,
 // metres). A point p in file units and axes is metres_per_unit * axes * p in the take.
