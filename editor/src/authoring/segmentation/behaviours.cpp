@@ -74,6 +74,12 @@ TypeClustering type_stretches(const PoseDescriptors& activity, const std::vector
       const double x = nearest[a * static_cast<std::size_t>(m) + static_cast<std::size_t>(sample_stretch[a])];
       if (std::isfinite(x)) within.push_back(x);
     }
+    // One cut for the take: the median over all stretches' samples. Tried and not kept
+    // (2026-12-21, docs/make_behaviours.sh's grid): flooring a pair's cut at the tighter of the
+    // two stretches' own scales, so that two loosely repeating instances of one activity are not
+    // held to the walks' scale. The grid's best on the clip chains fell from 87.1 to 86.9 %
+    // (mean strict; at these defaults 87.1 -> 86.2 %: Bandai 87.0 -> 86.7, PERFORM runs 87.3 ->
+    // 85.7), although held out it merged 86_01's punches (95.6 / 98.9 %, 13_29 unchanged).
     if (!within.empty()) clustering.merge_below = options.type_scale * median_of(within);
   }
   return cluster_types(d, m, clustering);
