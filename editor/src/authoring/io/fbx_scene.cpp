@@ -142,7 +142,6 @@ double stated_rate(const aiScene& scene) {
   return kRates[m];
 }
 
-
 // The import settings listed in fbx_scene.h, then the read (nullptr: Assimp's error string says
 // why).
 const aiScene* read_with_assimp(Assimp::Importer& importer, const std::string& bytes) {

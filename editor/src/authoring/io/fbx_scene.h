@@ -36,7 +36,8 @@ namespace labanseg {
 constexpr std::size_t kFbxMaxBytes = std::size_t(512) << 20;  // 512 MiB
 
 // How long Assimp may take to read a file of `bytes` before it counts as hung, seconds: 5 s,
-// plus 0.5 s per MiB (Assimp reads the fixtures at well over 10 MiB/s; 261 s at kFbxMaxBytes).
+// plus 0.5 s per MiB (Assimp read an 18.5 MiB Blender export in 0.65 s, about 28 MiB/s,
+// docs/fbx.md; 261 s at kFbxMaxBytes).
 inline double fbx_read_deadline_s(std::size_t bytes) {
   return 5.0 + 0.5 * static_cast<double>(bytes) / (1 << 20);
 }

@@ -23,7 +23,7 @@ namespace {
 // report exits with 1).
 constexpr int kExitTrue = 0;
 constexpr int kExitFalse = 3;
-constexpr int kExitThrew = 4;  // the call threw: the parent repeats it and sees the exception
+constexpr int kExitThrew = 4;  // the call threw: false, with what() as the message
 
 [[noreturn]] void run_child(const std::function<bool(std::string&)>& call, int message_fd) {
   for (const int s : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGTRAP}) std::signal(s, SIG_DFL);
