@@ -46,6 +46,10 @@ TRIMMED_BEHAVIOURS = dict(UNEXPLAINED_BEHAVIOURS, behaviour_trim_s=0.0)
 # (docs/behaviours.md: activity window 1 s, type scale 1.25, refinement 3 s) instead of its
 # choice on the Bandai chains alone (1.5 s, 1, 2 s, pinned in every other row).
 REGRIDDED_BEHAVIOURS = {"behaviour_window_s": 1.0, "behaviour_type_scale": 1.25, "behaviour_refine_s": 3.0}
+# ... and at its choice once Bandai style-run chains joined too (docs/behaviours.md: kernel 1.5 s,
+# window 2 s, type scale 1, each pair's cut floored at its stretches' own scale, refinement 3 s).
+STYLED_BEHAVIOURS = {"behaviour_kernel_s": 1.5, "behaviour_window_s": 2.0, "behaviour_type_scale": 1.0,
+                     "behaviour_pair_floor": 1.0, "behaviour_refine_s": 3.0}
 
 
 def freed_row(name, start, description, pinned=None):
@@ -87,6 +91,12 @@ VARIANTS = [
               "choice once PERFORM run chains joined it (activity window 1 s, type scale 1.25, refinement 3 s; "
               "docs/behaviours.md) instead of its choice on the Bandai chains alone (1.5 s, 1, 2 s)",
               pinned=REGRIDDED_BEHAVIOURS),
+    freed_row("lma_styled_behaviours", TRIMMED_BEHAVIOURS,
+              "as `lma_trimmed_behaviours`, with the behaviours it keeps whole found at the behaviour grid's "
+              "choice once Bandai style-run chains joined it too (kernel 1.5 s, activity window 2 s, type scale 1, "
+              "each pair's cut floored at its stretches' own repetition scale, refinement 3 s; docs/behaviours.md) "
+              "instead of its choice on the Bandai chains alone (2.5 s, 1.5 s, 1, one cut, 2 s)",
+              pinned=STYLED_BEHAVIOURS),
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).
@@ -352,7 +362,7 @@ def report(a, jobs, evals, work):
     for tag, take, truth, cwd in (
             ("cmu86", os.path.join(a.data, "cmu86", "86_01.amc"), os.path.join(a.data, "cmu86", "86_01.motions.csv"), "."),
             ("bandai", bandai["take"], bandai["truth"], work)):
-        p = subprocess.run([a.bin, "segment", take, "--method", "lma", "--model", os.path.abspath(model), "--truth", truth,
+        p = subprocess.run([os.path.abspath(a.bin), "segment", take, "--method", "lma", "--model", os.path.abspath(model), "--truth", truth,
                             "--params", os.path.abspath(os.path.join(params_dir, "%s.all.json" % LMA_ROW)),
                             "--heatmap", os.path.abspath("docs/benchmark_heatmap_%s.png" % tag), "--out", os.devnull],
                            cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

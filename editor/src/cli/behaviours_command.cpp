@@ -1,7 +1,7 @@
 // `labanseg behaviours TAKE [--json] [--out FILE.json] [--picture FILE.png] [--truth CSV]
 //   [--asf FILE.asf] [--take NAME] [--roles FILE.json] [--kernel-s S] [--window-s S] [--peak-fraction F]
-//   [--min-gap-s S] [--min-silhouette V] [--type-scale X] [--refine-s S]`: the take's behaviours (behaviours.h),
-//   each with its type; --truth scores them against behaviour truth by frame accuracy
+//   [--min-gap-s S] [--min-silhouette V] [--type-scale X] [--refine-s S] [--pair-floor 0|1]`: the
+//   take's behaviours (behaviours.h), each with its type; --truth scores them against behaviour truth by frame accuracy
 //   (type_metrics.h).
 #include <chrono>
 #include <cmath>
@@ -20,7 +20,7 @@ namespace labanseg::cli {
 int run_behaviours(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--json"});
   args.allow_only({"--json", "--out", "--picture", "--truth", "--asf", "--take", "--roles", "--kernel-s", "--window-s",
-                   "--peak-fraction", "--min-gap-s", "--min-silhouette", "--type-scale", "--refine-s"});
+                   "--peak-fraction", "--min-gap-s", "--min-silhouette", "--type-scale", "--refine-s", "--pair-floor"});
   BehaviourOptions options;
   // Seconds on the command line, 30 Hz frames inside.
   auto frames = [&](const char* flag, int fallback) {
@@ -36,6 +36,9 @@ int run_behaviours(int argc, char** argv) {
   options.clustering.min_silhouette = args.number("--min-silhouette", options.clustering.min_silhouette);
   options.type_scale = args.number("--type-scale", options.type_scale);
   if (!(options.type_scale >= 0.0 && options.type_scale <= 100.0)) throw UsageError{"--type-scale is 0..100"};
+  const long long floor = args.integer("--pair-floor", options.pair_scale_floor ? 1 : 0);
+  if (floor != 0 && floor != 1) throw UsageError{"--pair-floor is 0 or 1"};
+  options.pair_scale_floor = floor == 1;
   if (options.half_width_frames < 1) throw UsageError{"--kernel-s must be at least 1/30 s"};
   if (!(options.peak_fraction >= 0.0 && options.peak_fraction <= 1.0)) throw UsageError{"--peak-fraction is 0..1"};
   if (!(options.clustering.min_silhouette >= -1.0 && options.clustering.min_silhouette <= 1.0)) {

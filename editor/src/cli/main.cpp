@@ -46,7 +46,7 @@ const Command kCommands[] = {
      "                   a library of takes (files, folders, manifests): segments JSON per take, DIR/summary.csv/.json; resumable, sharded (docs/batch.md)",
      1},
     {"behaviours", labanseg::cli::run_behaviours,
-     "behaviours TAKE [--json] [--out FILE.json] [--picture FILE.png] [--truth CSV] [--asf FILE.asf] [--take NAME] [--roles FILE.json] [--kernel-s S] [--window-s S] [--peak-fraction F] [--min-gap-s S] [--min-silhouette V] [--type-scale X] [--refine-s S]   stretches of one activity (walk, jump, punches) with their types, found without labels (docs/behaviours.md)"},
+     "behaviours TAKE [--json] [--out FILE.json] [--picture FILE.png] [--truth CSV] [--asf FILE.asf] [--take NAME] [--roles FILE.json] [--kernel-s S] [--window-s S] [--peak-fraction F] [--min-gap-s S] [--min-silhouette V] [--type-scale X] [--refine-s S] [--pair-floor 0|1]   stretches of one activity (walk, jump, punches) with their types, found without labels (docs/behaviours.md)"},
     {"stream-eval", labanseg::cli::run_stream_eval,
      "stream-eval (TAKE... [--truth CSV] | --suite FILE [--source NAME]) [--model MODEL] [--params FILE] [--commit-delay N] "
      "[--effort-after N] [--ranges-per-second N] [--tolerance S] [--list] [--offline-moments] [--scale-frames N] [--warmup N]   "

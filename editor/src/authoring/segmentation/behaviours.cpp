@@ -74,13 +74,22 @@ TypeClustering type_stretches(const PoseDescriptors& activity, const std::vector
       const double x = nearest[a * static_cast<std::size_t>(m) + static_cast<std::size_t>(sample_stretch[a])];
       if (std::isfinite(x)) within.push_back(x);
     }
-    // One cut for the take: the median over all stretches' samples. Tried and not kept
-    // (2026-12-21, docs/make_behaviours.sh's grid): flooring a pair's cut at the tighter of the
-    // two stretches' own scales, so that two loosely repeating instances of one activity are not
-    // held to the walks' scale. The grid's best on the clip chains fell from 87.1 to 86.9 %
-    // (mean strict; at these defaults 87.1 -> 86.2 %: Bandai 87.0 -> 86.7, PERFORM runs 87.3 ->
-    // 85.7), although held out it merged 86_01's punches (95.6 / 98.9 %, 13_29 unchanged).
+    // One cut for the take: the median over all stretches' samples.
     if (!within.empty()) clustering.merge_below = options.type_scale * median_of(within);
+    // A pair's cut floored at the tighter of the two stretches' own scales: the distances are
+    // scaled so that the take's cut stands for it (exact for two single stretches).
+    if (options.pair_scale_floor && clustering.merge_below > 0.0) {
+      std::vector<double> own(static_cast<std::size_t>(m));
+      for (int i = 0; i < m; ++i) own[static_cast<std::size_t>(i)] = options.type_scale * median_nearest(i, i);
+      for (int i = 0; i < m; ++i) {
+        for (int j = 0; j < m; ++j) {
+          const double floor = std::min(own[static_cast<std::size_t>(i)], own[static_cast<std::size_t>(j)]);
+          if (i != j && std::isfinite(floor) && floor > clustering.merge_below) {
+            d[static_cast<std::size_t>(i * m + j)] *= clustering.merge_below / floor;
+          }
+        }
+      }
+    }
   }
   return cluster_types(d, m, clustering);
 }

@@ -171,11 +171,18 @@ class ScoredLmaMethod : public SegmentationMethod {
                 "peak); -1 = the decoder's activity gate (min_peak_speed)"});
     // The behaviours lma keeps whole (behaviours.h); the defaults are lma_behaviour_options()'s.
     const BehaviourOptions b = lma_behaviour_options();
+    held_fixed({"behaviour_kernel_s", b.half_width_frames / 30.0, 0.5, 4.0, 0.5, "s",
+                "the behaviours lma keeps whole: the novelty kernel's half-width (how long an activity "
+                "must last on each side of a change for the change to stand out)"});
     held_fixed({"behaviour_window_s", b.activity_window_frames / 30.0, 0.5, 3.0, 0.5, "s",
                 "the behaviours lma keeps whole: the activity window (what the body repeats around a frame) "
                 "their novelty and types compare"});
     held_fixed({"behaviour_type_scale", b.type_scale, 0.5, 3.0, 0.25, "times an activity's own repetition distance",
                 "the behaviours lma keeps whole: neighbouring stretches closer than this are one behaviour"});
+    held_fixed({"behaviour_pair_floor", b.pair_scale_floor ? 1.0 : 0.0, 0.0, 1.0, 1.0, "on/off",
+                "the behaviours lma keeps whole: 1 = a pair of stretches' cut is at least the type scale "
+                "times the tighter of their own repetition distances (a loosely repeating activity is "
+                "not held to the take's tightest); 0 = one cut for the take"});
     held_fixed({"behaviour_refine_s", b.refine_frames / 30.0, 0.0, 4.0, 1.0, "s",
                 "the behaviours lma keeps whole: how far a boundary may move from its novelty peak to where "
                 "the two activities split the frames best; 0 = at the peak"});
@@ -1011,17 +1018,21 @@ class ScoredLmaMethod : public SegmentationMethod {
 
 BehaviourOptions lma_behaviour_options() {
   BehaviourOptions options;
+  options.half_width_frames = 75;       // 2.5 s
   options.activity_window_frames = 45;  // 1.5 s
   options.type_scale = 1.0;
+  options.pair_scale_floor = false;
   options.refine_frames = 60;  // 2 s
   return options;
 }
 
 BehaviourOptions lma_behaviour_options(const MethodParams& params) {
   BehaviourOptions options = lma_behaviour_options();
+  options.half_width_frames = static_cast<int>(std::lround(param(params, "behaviour_kernel_s") * 30.0));
   options.activity_window_frames = static_cast<int>(std::lround(param(params, "behaviour_window_s") * 30.0));
   options.type_scale = param(params, "behaviour_type_scale");
   options.refine_frames = static_cast<int>(std::lround(param(params, "behaviour_refine_s") * 30.0));
+  options.pair_scale_floor = param(params, "behaviour_pair_floor") >= 0.5;
   return options;
 }
 

@@ -118,14 +118,15 @@ std::size_t warm_limb_lma(const EffortModel& model, const std::vector<LimbFrame>
 LmaOptions lma_options(const MethodParams& params, int threads);
 
 // The behaviours `lma` keeps whole (behaviour_unexplained), by default: the settings its
-// parameters were tuned and benchmarked with (docs/benchmark.md), window 1.5 s, type scale 1,
-// refinement 2 s, the behaviour grid's choice on the Bandai chains alone. BehaviourOptions'
-// defaults moved when PERFORM run chains joined the grid (docs/behaviours.md); with them `lma`
-// did worse held out (docs/benchmark.md, row lma_regridded_behaviours: mean 0.07 -> -0.00,
-// cmu86 0.00 -> -0.31), so it keeps these.
+// parameters were tuned and benchmarked with (docs/benchmark.md), kernel 2.5 s, window 1.5 s,
+// type scale 1, one cut for the take, refinement 2 s, the behaviour grid's choice on the Bandai
+// chains alone. BehaviourOptions' defaults moved when PERFORM run chains joined the grid
+// (docs/behaviours.md); with them `lma` did worse held out (docs/benchmark.md, row
+// lma_regridded_behaviours: mean 0.07 -> -0.00, cmu86 0.00 -> -0.31), so it keeps these (they
+// moved again with the style-run chains; see the row lma_styled_behaviours).
 BehaviourOptions lma_behaviour_options();
-// The same at lma's parameters behaviour_window_s, behaviour_type_scale and behaviour_refine_s
-// (resolved: every lma parameter present).
+// The same at lma's parameters behaviour_kernel_s, behaviour_window_s, behaviour_type_scale,
+// behaviour_pair_floor and behaviour_refine_s (resolved: every lma parameter present).
 BehaviourOptions lma_behaviour_options(const MethodParams& params);
 
 // The `lma` method's per-limb analyses for the heatmap picture (method_lma.cpp): the pruned
