@@ -337,6 +337,13 @@ TEST_CASE("lma: the behaviours it keeps whole are found at its own behaviour set
   CHECK(shipped.activity_window_frames == lma_behaviour_options().activity_window_frames);
   CHECK(shipped.type_scale == lma_behaviour_options().type_scale);
   CHECK(shipped.refine_frames == lma_behaviour_options().refine_frames);
+  CHECK(shipped.half_width_frames == lma_behaviour_options().half_width_frames);
+  CHECK(shipped.pair_scale_floor == lma_behaviour_options().pair_scale_floor);
+  // The kernel and the pair floor are parameters too (row lma_styled_behaviours).
+  const BehaviourOptions styled =
+      lma_behaviour_options(resolve_params(*lma, {{"behaviour_kernel_s", 1.5}, {"behaviour_pair_floor", 1.0}}));
+  CHECK(styled.half_width_frames == 45);
+  CHECK(styled.pair_scale_floor);
   // At the behaviour grid's newer choice (row lma_regridded_behaviours), untrimmed.
   const MethodParams regridded = resolve_params(
       *lma, {{"behaviour_window_s", 1.0}, {"behaviour_type_scale", 1.25}, {"behaviour_refine_s", 3.0}, {"behaviour_trim_s", 0.0}});
