@@ -1,8 +1,8 @@
 // `labanseg behaviours TAKE [--json] [--out FILE.json] [--picture FILE.png] [--truth CSV]
 //   [--asf FILE.asf] [--take NAME] [--roles FILE.json] [--kernel-s S] [--window-s S] [--peak-fraction F]
 //   [--min-gap-s S] [--min-silhouette V] [--type-scale X] [--refine-s S] [--pair-floor 0|1]`: the
-//   take's behaviours (behaviours.h), each with its type; --truth scores them against behaviour truth by frame accuracy
-//   (type_metrics.h).
+//   take's behaviours (behaviours.h), each with its type; --truth scores them against behaviour
+//   truth by frame accuracy (type_metrics.h).
 #include <chrono>
 #include <cmath>
 #include <cstdio>

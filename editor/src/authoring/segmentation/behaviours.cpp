@@ -76,8 +76,9 @@ TypeClustering type_stretches(const PoseDescriptors& activity, const std::vector
     }
     // One cut for the take: the median over all stretches' samples.
     if (!within.empty()) clustering.merge_below = options.type_scale * median_of(within);
-    // A pair's cut floored at the tighter of the two stretches' own scales: the distances are
-    // scaled so that the take's cut stands for it (exact for two single stretches).
+    // A pair's cut floored at the tighter of the two stretches' own scales: the pair's distance
+    // is scaled by take cut / pair cut, so that the take's one cut decides it (for two single
+    // stretches exactly; clusters compare the average of their scaled distances).
     if (options.pair_scale_floor && clustering.merge_below > 0.0) {
       std::vector<double> own(static_cast<std::size_t>(m));
       for (int i = 0; i < m; ++i) own[static_cast<std::size_t>(i)] = options.type_scale * median_nearest(i, i);

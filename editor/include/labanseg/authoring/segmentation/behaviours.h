@@ -22,8 +22,9 @@ struct Behaviour {
 
 // Every default below was chosen by docs/make_behaviours.sh's grid on clip chains: the Bandai
 // chains of the quality benchmark, PERFORM run chains, where one action comes back, and Bandai
-// style-run chains, where a gesture repeats in other styles and comes back (docs/behaviours.md), never on the CMU takes the report gives figures for. `lma` keeps whole
-// behaviours with settings of its own (lma_behaviour_options(), lma_segmenter.h).
+// style-run chains, where a gesture repeats in other styles and comes back (docs/behaviours.md),
+// never on the CMU takes the report gives figures for. `lma` keeps whole behaviours with
+// settings of its own (lma_behaviour_options(), lma_segmenter.h).
 struct BehaviourOptions {
   int half_width_frames = 45;  // 1.5 s at 30 Hz: the novelty kernel's half-width
   double peak_fraction = 0.3;  // boundaries: novelty peaks at or above this share of the largest
