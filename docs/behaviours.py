@@ -282,11 +282,11 @@ def write_report(a, jobs, work):
              "protocol above. The PERFORM run chains joined the grid after a held-out take showed what the Bandai "
              "chains miss: 86_01's two punch stretches were typed apart at the Bandai-chosen settings, and that a "
              "type scale of 1.25 with the 1.5 s window would merge them was known before the run chains were built "
-             "(at the grid's choice below they stay apart). The run chains, their recipe and the equal weighting "
+             "(at the grid's choice then they stayed apart). The run chains, their recipe and the equal weighting "
              "were fixed before the grid was run on them. The style-run chains joined next, for the same take: "
              "86_01's first punch stretch finds nearer twins in the second than in itself, so a single cut for "
              "the take (set by its walks) types them apart, and flooring each pair's cut at its own stretches' "
-             "repetition scale (`--pair-floor 1`) was known to merge them (95.6 / 98.9 %%) while it lost on the two "
+             "repetition scale (`--pair-floor 1`) was known to merge them (95.6 / 98.9 %) while it lost on the two "
              "earlier sources; their recipe and the weighting by thirds were fixed before the grid was run on "
              "them, and `--pair-floor` is one more grid dimension, adopted only if the chains choose it.")
     L.append("")
