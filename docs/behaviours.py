@@ -80,20 +80,27 @@ RUN_CHAINS = 5  # PERFORM run chains
 RUN_CLIPS = 3   # clips a run
 
 
+def runs_with_return(rng, candidates, per_run):
+    """The actions of `candidates` (action -> what its runs draw from) in a seeded order, the
+    first coming back after the next two, each a run of `per_run` of its own items (2 x per_run
+    drawn per action up front, so none is used twice): [(action, item)] in chain order."""
+    order = sorted(candidates)
+    rng.shuffle(order)
+    order = order[:3] + [order[0]] + order[3:]
+    pool = {a: rng.sample(candidates[a], 2 * per_run) for a in sorted(candidates)}
+    used = dict.fromkeys(pool, 0)
+    items = []
+    for a in order:
+        items += [(a, item) for item in pool[a][used[a]:used[a] + per_run]]
+        used[a] += per_run
+    return items
+
+
 def run_chain_clips(by_action, seed):
     """One PERFORM run chain: the five actions in a seeded order, the first coming back after
     the next two, each run RUN_CLIPS clips of its action (even-numbered clips, none used twice)."""
-    rng = random.Random(100 + seed)
-    order = sorted(by_action)
-    rng.shuffle(order)
-    order = order[:3] + [order[0]] + order[3:]
-    pool = {a: rng.sample(by_action[a][0::2], 2 * RUN_CLIPS) for a in by_action}
-    used = dict.fromkeys(by_action, 0)
-    clips = []
-    for a in order:
-        clips += pool[a][used[a]:used[a] + RUN_CLIPS]
-        used[a] += RUN_CLIPS
-    return clips
+    candidates = {a: clips[0::2] for a, clips in by_action.items()}
+    return [clip for _, clip in runs_with_return(random.Random(100 + seed), candidates, RUN_CLIPS)]
 
 
 STYLE_CHAINS = 5  # Bandai style-run chains
@@ -107,18 +114,9 @@ def style_run_chain_clips(data, seed):
     that repeats itself loosely and comes back."""
     folder = os.path.join(data, "bandai1")
     styles = sorted({n.split("_")[2] for n in os.listdir(folder) if n.startswith("dataset-1_bow_")})
-    rng = random.Random(300 + seed)
-    order = ["bow", "bye", "byebye", "guide", "walk"]
-    rng.shuffle(order)
-    order = order[:3] + [order[0]] + order[3:]
-    pool = {a: rng.sample(styles, 2 * STYLE_CLIPS) for a in sorted(set(order))}
-    used = dict.fromkeys(pool, 0)
-    clips = []
-    for a in order:
-        clips += [os.path.join(folder, "dataset-1_%s_%s_001.bvh" % (a, style))
-                  for style in pool[a][used[a]:used[a] + STYLE_CLIPS]]
-        used[a] += STYLE_CLIPS
-    return clips
+    candidates = dict.fromkeys(("bow", "bye", "byebye", "guide", "walk"), styles)
+    return [os.path.join(folder, "dataset-1_%s_%s_001.bvh" % (gesture, style))
+            for gesture, style in runs_with_return(random.Random(300 + seed), candidates, STYLE_CLIPS)]
 
 
 def build_chains(bin_path, data, work):

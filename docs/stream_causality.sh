@@ -24,12 +24,7 @@ row() {  # label A D args...
   local label="$1" a="$2" d="$3"
   shift 3
   "$BIN" stream-eval --suite "$WORK/suite.json" --source bandai --effort-after "$a" --commit-delay "$d" "$@" | tail -1 |
-    python3 -c '
-import re, sys
-label, a, d = sys.argv[1:4]
-m = re.search(r"offline (\d+), ended (\d+) \(([\d.]+)x\), matched ([\d.]+) %.*latency median ([\d.]+) s p95 ([\d.]+) s", sys.stdin.read())
-print(f"| {label} | {a} | {d} | {m.group(1)} | {m.group(2)} ({m.group(3)}x) | {m.group(4)} % | {m.group(5)} / {m.group(6)} s |")
-' "$label" "$a" "$d"
+    python3 "$ROOT/docs/stream_eval_row.py" "$label" "$a" "$d"
 }
 for a in 0 20; do
   for d in 4 30 100; do

@@ -19,15 +19,8 @@ echo "|---|---|---|---|---|---|---|---|"
 row() {  # A D label args...
   local a="$1" d="$2" label="$3"
   shift 3
-  "$BIN" stream-eval "$@" --effort-after "$a" --commit-delay "$d" | tail -1 | python3 -c '
-import re, sys
-line = sys.stdin.read()
-a, d, label = sys.argv[1:4]
-m = re.search(r"offline (\d+), ended (\d+) \(([\d.]+)x\), matched ([\d.]+) %.*latency median ([\d.]+) s p95 ([\d.]+) s", line)
-s = re.search(r"similarity offline (-?[\d.]+) stream (-?[\d.]+)", line)
-sim = f"{s.group(1)} / {s.group(2)}" if s else "no truth"
-print(f"| {a} | {d} | {label} | {m.group(1)} | {m.group(2)} ({m.group(3)}x) | {m.group(4)} % | {m.group(5)} / {m.group(6)} s | {sim} |")
-' "$a" "$d" "$label"
+  "$BIN" stream-eval "$@" --effort-after "$a" --commit-delay "$d" | tail -1 |
+    python3 "$ROOT/docs/stream_eval_row.py" --similarity "$a" "$d" "$label"
 }
 for a in 0 12 20; do
   for d in 3 4 6 10; do
