@@ -121,7 +121,10 @@ SegmentationInput input_of(const Take& take, const BodyTracks& tracks, const Eff
   return input;
 }
 
-void check_exact(const std::string& path, const char* label) {
+// `local`: offline decides as the stream does by default (no Effort window after a candidate's
+// end, committing 4 frames behind the latest end: decoder_commit_frames, effort_after_end 0)
+// and the stream runs at those defaults; else the stream waits for offline's whole-take choice.
+void check_exact(const std::string& path, const char* label, bool local = false) {
   const Take take = load_take(path);
   const RoleMap roles = take_roles(take);
   const BodyTracks aligned = with_stream_scale(make_body_tracks(take, roles));
@@ -129,12 +132,20 @@ void check_exact(const std::string& path, const char* label) {
       random_model(limb_frames(aligned, Limb::kRightArm), EffortStandardization::kTrainingSet, 99);
   const SegmentationMethod& lma = *shared_method("lma");
   // The motion level: whole behaviours are offline's alone (stream_evaluation.h).
-  const MethodParams params = lma_motion_level(resolve_params(lma, {}));
+  const StreamOptions stream_defaults;
+  MethodParams local_decisions;
+  if (local) {
+    local_decisions = {{"decoder_commit_frames", double(stream_defaults.commit_delay_frames)},
+                       {"effort_after_end", 0.0}};
+  }
+  const MethodParams params = lma_motion_level(resolve_params(lma, local_decisions));
   const SegmentationInput input = input_of(take, aligned, model);
   const std::vector<Segment> offline = lma.segment(input, params);
   StreamOptions options = stream_options_for_lma(params);
-  options.effort_after_frames = options.effort_window_frames;  // offline's windows
-  options.commit_delay_frames = 300;                           // longer than any segment
+  if (!local) {
+    options.effort_after_frames = options.effort_window_frames;  // offline's windows
+    options.commit_delay_frames = 300;                           // longer than any segment
+  }
   options.term_prior = lma_term_moments(input, params).with_count(std::int64_t{1} << 50);
   const StreamRun run = stream_take(take, model, options);
   std::vector<const SegmentEvent*> ended;
@@ -190,6 +201,13 @@ TEST_CASE("stream vs offline lma: one scoring and decoding code (the sample take
 TEST_CASE("stream vs offline lma: one scoring and decoding code (CMU 86_01 at 120 Hz)") {
   LABANSEG_REQUIRE_SHARED_DATA();
   check_exact(test::data_path("cmu86/86_01.amc"), "86_01.amc");
+}
+
+TEST_CASE("stream vs offline lma: offline deciding locally is the stream at its defaults") {
+  check_exact(test::source_path("assets/takes/sample.bvh"), "sample.bvh, local decisions", true);
+  LABANSEG_REQUIRE_SHARED_DATA();
+  check_exact(test::data_path("cmu86/86_01.amc"), "86_01.amc, local decisions", true);
+  check_exact(test::data_path("cmu13/13_29.amc"), "13_29.amc, local decisions", true);
 }
 
 TEST_CASE("stream vs offline lma: the defaults on CMU 86_01, 13_29 and a Bandai chain") {

@@ -95,3 +95,37 @@ TEST_CASE("interval decoder: matches exhaustive search on random cases") {
     REQUIRE(total(v, chosen) == doctest::Approx(brute_force(v)));
   }
 }
+
+TEST_CASE("interval decoder: committing as the stream does keeps what it committed") {
+  // [0,40] and [40,100] weigh 3 + 3; [0,100] weighs 7 and wins over the whole take.
+  const std::vector<WeightedInterval> v = {{0, 40, 3.0}, {40, 100, 3.0}, {0, 100, 7.0}};
+  CHECK(best_interval_set(v) == std::vector<int>{2});
+  // Committing 0 frames behind: at frame 40 the best set is [0,40], committed; [0,100] would
+  // start before it ends, so the pair stays.
+  CHECK(best_interval_set(v, 0) == std::vector<int>{0, 1});
+  // [0,40] is committed at frame 40 + D unless [0,100] is in by then (frame 100): D = 59 still
+  // commits it, D = 60 waits long enough for the whole take's choice.
+  CHECK(best_interval_set(v, 59) == std::vector<int>{0, 1});
+  CHECK(best_interval_set(v, 60) == std::vector<int>{2});
+}
+
+TEST_CASE("interval decoder: committed sets are compatible, never better than the optimum, the optimum with a long delay") {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> start(0, 200), length(1, 80), delay(0, 40);
+  std::uniform_real_distribution<double> weight(-1.0, 4.0);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<WeightedInterval> v(static_cast<std::size_t>(1 + round % 12));
+    for (WeightedInterval& w : v) {
+      w.first = start(rng);
+      w.last = w.first + length(rng);
+      w.weight = weight(rng);
+    }
+    const std::vector<int> committed = best_interval_set(v, delay(rng));
+    for (std::size_t i = 0; i < committed.size(); ++i) {
+      if (i > 0) REQUIRE(v[static_cast<std::size_t>(committed[i - 1])].last <= v[static_cast<std::size_t>(committed[i])].first);
+    }
+    REQUIRE(total(v, committed) <= brute_force(v) + 1e-9);
+    // A delay longer than the take: nothing is committed before every interval is in.
+    REQUIRE(best_interval_set(v, 400) == best_interval_set(v));
+  }
+}

@@ -90,6 +90,48 @@ TEST_CASE("pair score: Effort change points favour pairs that are homogeneous in
   CHECK(t[static_cast<std::size_t>(PairTerm::kDeviation)][0] == 0.0);
 }
 
+TEST_CASE("pair score: a candidate that sees nothing after its end (the stream's view)") {
+  // The boundaries and Effort of the case above; after-windows of W frames, the take 100 frames.
+  const std::vector<int> frames = {0, 30, 60, 90};
+  std::vector<float> before, after;
+  const float nan = std::nanf("");
+  const float value_before[] = {nan, 0.f, 1.f, 1.f};
+  const float value_after[] = {0.f, 1.f, 1.f, 0.f};
+  for (int k = 0; k < 4; ++k) {
+    for (float v : effort12(value_before[k])) before.push_back(v);
+    for (float v : effort12(value_after[k])) after.push_back(v);
+  }
+  std::vector<double> speed(100, 0.0);
+  std::vector<LimbFrame> limb(100);
+  const std::vector<CandidateSpan> cands = {{30, 90}, {30, 60}, {0, 60}};
+  EnsembleResult ensemble;  // every candidate's mean Effort is 1
+  ensemble.deviation.assign(cands.size(), 0.f);
+  ensemble.mean_outputs.assign(cands.size() * kEffortOutputCount, 1.f);
+  PairTermInput in;
+  in.speed = &speed;
+  in.frames = &limb;
+  in.candidates = &cands;
+  in.ensemble = &ensemble;
+  in.boundary_effort = BoundaryEffort{&frames, &before, &after, true, 20, 99};
+  const PairTerms seeing = compute_pair_terms(in);
+  in.boundary_effort.sees_after_end = false;
+  const PairTerms local = compute_pair_terms(in);
+  const std::vector<double>& change = local[static_cast<std::size_t>(PairTerm::kEffortChange)];
+  // C(b) is unknown; C(30) (window 31-50) and C(60) inside [30, 90] (61-80) end before b.
+  CHECK(change[0] == doctest::Approx(12.0));         // C(30) = 12 alone, 0 inside
+  CHECK(change[1] == doctest::Approx(12.0));         // C(30) alone (6 when C(60) = 0 is seen)
+  CHECK(change[2] == doctest::Approx(0.0 - 12.0));   // C(0) unknown, C(30) = 12 inside
+  CHECK(seeing[static_cast<std::size_t>(PairTerm::kEffortChange)][1] == doctest::Approx(6.0));
+  // The contrast of [30, 60]: with E = 1 against before(30) = 0 (12) and after(60) = 1 (0).
+  CHECK(seeing[static_cast<std::size_t>(PairTerm::kEffortContrast)][1] == doctest::Approx(6.0));
+  CHECK(local[static_cast<std::size_t>(PairTerm::kEffortContrast)][1] == doctest::Approx(12.0));
+  // With 40-frame windows, C(30)'s (31-70) ends after 60: [30, 60] knows no change point.
+  in.boundary_effort.window_frames = 40;
+  const PairTerms wide = compute_pair_terms(in);
+  CHECK(wide[static_cast<std::size_t>(PairTerm::kEffortChange)][1] == doctest::Approx(0.0));
+  CHECK(wide[static_cast<std::size_t>(PairTerm::kEffortChange)][0] == doctest::Approx(12.0));  // 31-70 ends by 90
+}
+
 TEST_CASE("pair score: combination z-scores each term and weighs it") {
   PairTerms terms;
   for (auto& v : terms) v.assign(4, 0.0);

@@ -8,8 +8,9 @@
 namespace labanseg {
 
 // The runtime's IntervalDecoder (the stream's decoder) over the whole take, committed only at
-// the end: the offline optimum, the same code the stream runs.
-std::vector<int> best_interval_set(const std::vector<WeightedInterval>& intervals) {
+// the end (the offline optimum) or, with a commit delay, frame by frame as the stream commits:
+// the same code the stream runs.
+std::vector<int> best_interval_set(const std::vector<WeightedInterval>& intervals, int commit_delay_frames) {
   std::vector<int> order;
   order.reserve(intervals.size());
   int lo = 0, hi = -1;
@@ -30,16 +31,28 @@ std::vector<int> best_interval_set(const std::vector<WeightedInterval>& interval
   IntervalDecoder decoder;
   (void)decoder.allocate(hi - lo + 2, static_cast<int>(order.size()));
   decoder.reset(lo);
-  for (int i : order) {
-    const WeightedInterval& w = intervals[static_cast<std::size_t>(i)];
-    (void)decoder.add(DecodedInterval{w.first, w.last, w.weight, static_cast<std::uint32_t>(i)});
-  }
-  decoder.close_until(hi);
   std::vector<DecodedInterval> chosen(order.size());
-  const int n = decoder.finish(chosen.data(), static_cast<int>(chosen.size()));
   std::vector<int> out;
-  out.reserve(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) out.push_back(static_cast<int>(chosen[static_cast<std::size_t>(k)].tag));
+  auto take_committed = [&](int n) {
+    for (int k = 0; k < n; ++k) out.push_back(static_cast<int>(chosen[static_cast<std::size_t>(k)].tag));
+  };
+  std::size_t next = 0;  // intervals of `order` added so far
+  auto add_ending_by = [&](int frame) {
+    for (; next < order.size() && intervals[static_cast<std::size_t>(order[next])].last <= frame; ++next) {
+      const WeightedInterval& w = intervals[static_cast<std::size_t>(order[next])];
+      (void)decoder.add(DecodedInterval{w.first, w.last, w.weight, static_cast<std::uint32_t>(order[next])});
+    }
+  };
+  if (commit_delay_frames >= 0) {
+    for (int f = lo; f <= hi; ++f) {
+      add_ending_by(f);
+      decoder.close_until(f);
+      take_committed(decoder.commit(f - commit_delay_frames, chosen.data(), static_cast<int>(chosen.size())));
+    }
+  }
+  add_ending_by(hi);
+  decoder.close_until(hi);
+  take_committed(decoder.finish(chosen.data(), static_cast<int>(chosen.size())));
   return out;
 }
 

@@ -121,6 +121,13 @@ class ScoredLmaMethod : public SegmentationMethod {
                 "1 = best non-overlapping set of pairs over all limbs (weighted interval scheduling)"});
     specs.push_back({"select_threshold", 0.0, -3.0, 4.0, 0.5, "score units (sum of weighted z-scores)",
                      "decoder 1: a pair is worth its score minus this; only pairs above it can be chosen"});
+    // Issue 20's ablation: offline deciding as locally as the stream (docs/benchmark.md).
+    held_fixed({"decoder_commit_frames", -1.0, -1.0, 100.0, 1.0, "frames at 30 Hz",
+                "decoder 1: when >= 0, commit as the stream does, frame by frame, the chosen motions ending this "
+                "many frames before the latest end seen, never revised; -1 = the whole take's optimum"});
+    held_fixed({"effort_after_end", 1.0, 0.0, 1.0, 1.0, "0|1",
+                "1 = a candidate's Effort terms see the window after its end; 0 = they see no frame after it, as "
+                "the stream at its default effort_after_frames 0"});
     // Default chosen on the throwing chain of an earlier report (issue 6): the smallest gate
     // at which its similarity stops improving (0 -> -3.5, 1 -> -1.0, 2, 3, 4 -> 0.0).
     // Held fixed while tuning (as the limb count is) so that the benchmark can ablate it.
@@ -392,10 +399,11 @@ class ScoredLmaMethod : public SegmentationMethod {
     std::vector<int> boundaries;
     double dense = 0.0;
     int window = 0, max_frames = 0;
+    bool sees_after_end = true;  // effort_after_end (the pair terms' view past a candidate's end)
     bool operator==(const CacheKey& o) const {
       return tracks == o.tracks && model == o.model && frames == o.frames && fingerprint == o.fingerprint &&
              limb == o.limb && boundaries == o.boundaries && dense == o.dense && window == o.window &&
-             max_frames == o.max_frames;
+             max_frames == o.max_frames && sees_after_end == o.sees_after_end;
     }
   };
   struct CacheEntry {
@@ -492,6 +500,7 @@ class ScoredLmaMethod : public SegmentationMethod {
     key.dense = param(params, "dense");
     key.window = options.effort_window_frames;
     key.max_frames = options.max_segment_frames;
+    key.sees_after_end = param(params, "effort_after_end") >= 0.5;
     return key;
   }
 
@@ -528,7 +537,8 @@ class ScoredLmaMethod : public SegmentationMethod {
     in.ensemble = &analysis->ensemble;
     if (!analysis->boundary_before.empty()) {
       in.boundary_effort =
-          BoundaryEffort{&analysis->candidate_frames, &analysis->boundary_before, &analysis->boundary_after};
+          BoundaryEffort{&analysis->candidate_frames, &analysis->boundary_before, &analysis->boundary_after,
+                         key.sees_after_end, options.effort_window_frames, static_cast<int>(frames.size()) - 1};
     }
     CacheEntry entry;
     entry.key = key;
@@ -974,7 +984,7 @@ class ScoredLmaMethod : public SegmentationMethod {
       for (const BehaviourCandidate& b : behaviours) {
         intervals.push_back({b.segment.start_frame30, b.segment.end_frame30, b.score - threshold});
       }
-      for (int i : best_interval_set(intervals)) {
+      for (int i : best_interval_set(intervals, static_cast<int>(std::lround(param(params, "decoder_commit_frames"))))) {
         const std::size_t chosen = static_cast<std::size_t>(i);
         if (chosen >= pairs) {
           Segment b = behaviours[chosen - pairs].segment;

@@ -54,6 +54,8 @@ PairTerms compute_pair_terms(const PairTermInput& input) {
   const BoundaryEffort& be = input.boundary_effort;
   const std::vector<double> change = effort_change_points(be);
   const bool has_windows = !change.empty();
+  std::array<float, kEffortOutputCount> unseen;  // an Effort window not (yet) seen
+  unseen.fill(std::nanf(""));
   auto term = [&](PairTerm t) -> std::vector<double>& { return terms[static_cast<std::size_t>(t)]; };
   for (std::size_t c = 0; c < n; ++c) {
     const int a = cands[c].first, b = cands[c].last;
@@ -73,17 +75,25 @@ PairTerms compute_pair_terms(const PairTermInput& input) {
       const std::vector<int>& frames = *be.frames;
       const int ia = boundary_index(frames, a), ib = boundary_index(frames, b);
       if (ia >= 0 && ib > ia) {
+        // C(m) as this candidate sees it (NaN when its after-window ends past b and b's
+        // after is not to be seen).
+        auto seen_change = [&](int m) {
+          const double cm = change[static_cast<std::size_t>(m)];
+          if (be.sees_after_end) return cm;
+          const int after_last = std::min(be.last_frame, frames[static_cast<std::size_t>(m)] + be.window_frames);
+          return after_last <= b ? cm : std::nan("");
+        };
         double inside = 0.0;
         for (int m = ia + 1; m < ib; ++m) {
-          const double cm = change[static_cast<std::size_t>(m)];
+          const double cm = seen_change(m);
           if (std::isfinite(cm)) inside = std::max(inside, cm);
         }
-        term(PairTerm::kEffortChange)[c] = effort_change_term_of(change[static_cast<std::size_t>(ia)],
-                                                                 change[static_cast<std::size_t>(ib)], inside);
+        term(PairTerm::kEffortChange)[c] = effort_change_term_of(seen_change(ia), seen_change(ib), inside);
         if (has_ensemble) {
           const float* seg = input.ensemble->mean_outputs.data() + c * kEffortOutputCount;
           const float* before = be.before->data() + static_cast<std::size_t>(ia) * kEffortOutputCount;
-          const float* after = be.after->data() + static_cast<std::size_t>(ib) * kEffortOutputCount;
+          const float* after = be.sees_after_end ? be.after->data() + static_cast<std::size_t>(ib) * kEffortOutputCount
+                                                 : unseen.data();
           term(PairTerm::kEffortContrast)[c] = effort_contrast_term_of(seg, before, after);
         }
       }

@@ -21,6 +21,11 @@ struct WeightedInterval {
 // `last` then `first`. O(n log n) time, O(n) memory. Deterministic: among optimal sets the one
 // the dynamic programme reaches first (ties keep the set without the later-ending interval).
 // Intervals with first > last or a non-finite weight are ignored.
-std::vector<int> best_interval_set(const std::vector<WeightedInterval>& intervals);
+//
+// `commit_delay_frames` >= 0 decides as the stream does (issue 20, "decide locally"): frame by
+// frame, the intervals ending there are added, and the best set's intervals ending
+// `commit_delay_frames` or more before that frame are committed, never reconsidered (later
+// ones must start at or after the last committed end). -1: the whole take's optimum.
+std::vector<int> best_interval_set(const std::vector<WeightedInterval>& intervals, int commit_delay_frames = -1);
 
 }  // namespace labanseg

@@ -51,6 +51,13 @@ struct BoundaryEffort {
   const std::vector<int>* frames = nullptr;  // sorted 30 Hz frames (the pruned candidates)
   const std::vector<float>* before = nullptr;
   const std::vector<float>* after = nullptr;
+  // false: a candidate [a, b]'s terms see no frame after b, as the stream's at
+  // `effort_after_frames` 0 (issue 20, "decide locally"): C(b) and E_after(b) are unknown, and
+  // C(m) of a boundary m <= b counts only when its after-window [m + 1, min(m + window_frames,
+  // last_frame)] ends by b.
+  bool sees_after_end = true;
+  int window_frames = 0;  // W of the after-windows (frames at 30 Hz)
+  int last_frame = 0;     // the take's last 30 Hz frame (where after-windows are clipped)
 };
 
 // What the terms read for one limb; pointers are not owned and must outlive the call.
