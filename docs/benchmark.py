@@ -51,6 +51,17 @@ REGRIDDED_BEHAVIOURS = {"behaviour_window_s": 1.0, "behaviour_type_scale": 1.25,
 STYLED_BEHAVIOURS = {"behaviour_kernel_s": 1.5, "behaviour_window_s": 2.0, "behaviour_type_scale": 1.0,
                      "behaviour_pair_floor": 1.0, "behaviour_refine_s": 3.0}
 
+# Offline deciding as locally as the stream (issue 20; method_lma.cpp): the decoder commits the
+# motions ending 4 frames behind the latest end it has seen, never revised (the stream's
+# commit_delay_frames), and a candidate's Effort terms see no frame after its end (the stream's
+# effort_after_frames 0).
+LOCAL_DECISIONS = {"decoder_commit_frames": 4, "effort_after_end": 0}
+# Rows whose Effort model is not the benchmark's: row -> the model file in the work folder.
+# benchmark_training_stats.lsm standardises the nets' inputs with its training set's statistics
+# (`labanseg train --no-standardize`) instead of each take's, as the stream can.
+TRAINING_STATS_MODEL = "benchmark_training_stats.lsm"
+ROW_MODELS = {"lma_training_stats": TRAINING_STATS_MODEL, "lma_local_training_stats": TRAINING_STATS_MODEL}
+
 
 def freed_row(name, start, description, pinned=None):
     """A row with learned pair weights whose `start` options (off in every other row) the tuner
@@ -97,6 +108,26 @@ VARIANTS = [
               "each pair's cut floored at its stretches' own repetition scale, refinement 3 s; docs/behaviours.md) "
               "instead of its choice on the Bandai chains alone (2.5 s, 1.5 s, 1, one cut, 2 s)",
               pinned=STYLED_BEHAVIOURS),
+    freed_row("lma_local_decisions", TRIMMED_BEHAVIOURS,
+              "as `lma_trimmed_behaviours`, deciding as locally as the stream: the decoder commits the motions "
+              "ending 4 frames behind the latest end it has seen and never revises them, and a candidate's Effort "
+              "terms see no frame after its end",
+              pinned=LOCAL_DECISIONS),
+    freed_row("lma_local_commit", TRIMMED_BEHAVIOURS,
+              "`lma_local_decisions`' commitment alone: the decoder commits 4 frames behind the latest end, the "
+              "Effort terms still see the window after a candidate's end",
+              pinned={"decoder_commit_frames": LOCAL_DECISIONS["decoder_commit_frames"]}),
+    freed_row("lma_no_after_window", TRIMMED_BEHAVIOURS,
+              "`lma_local_decisions`' Effort terms alone: no window after a candidate's end, the whole take's "
+              "optimum decided",
+              pinned={"effort_after_end": LOCAL_DECISIONS["effort_after_end"]}),
+    freed_row("lma_training_stats", TRIMMED_BEHAVIOURS,
+              "as `lma_trimmed_behaviours`, with an Effort model that standardises the nets' inputs with its "
+              "training set's statistics (`labanseg train --no-standardize`) instead of each take's"),
+    freed_row("lma_local_training_stats", TRIMMED_BEHAVIOURS,
+              "both: `lma_local_decisions` with `lma_training_stats`'s model (what the stream can decide "
+              "causally, but for its running pair-term standardisation)",
+              pinned=LOCAL_DECISIONS),
 ]
 # The `lma` row of the method tables: the variant the held-out means favour (chosen before the
 # final run from the ablation, and named in the report).
@@ -173,6 +204,8 @@ def build_suite(bin_path, data, work):
     model = os.path.join(work, "benchmark.lsm")
     run([bin_path, "train", "--corpus", corpus, "--out", model, "--restarts", "2", "--threads", "2", "--quiet"])
     train_s = time.time() - t0
+    run([bin_path, "train", "--corpus", corpus, "--out", os.path.join(work, TRAINING_STATS_MODEL), "--restarts", "2",
+         "--threads", "2", "--quiet", "--no-standardize"])
 
     chains = os.path.join(work, "chains")
     os.makedirs(chains, exist_ok=True)
@@ -260,13 +293,16 @@ def main():
 
 def report(a, jobs, evals, work):
     suite_path, model, train_s, suite = build_suite(a.bin, a.data, work)
+    lma_model = os.path.join(work, ROW_MODELS.get(LMA_ROW, os.path.basename(model)))
     tuned_sources = [s["name"] for s in suite["sources"] if s.get("tuned", True)]
     all_sources = [s["name"] for s in suite["sources"]]
     params_dir = os.path.join(work, "params")
     evals_dir = os.path.join(work, "evals")
     os.makedirs(params_dir, exist_ok=True)
     os.makedirs(evals_dir, exist_ok=True)
-    base = ["--suite", suite_path, "--model", model, "--threads", "1", "--tolerance", str(TOLERANCE_S)]
+    def base_for(row):
+        row_model = os.path.join(work, ROW_MODELS[row]) if row in ROW_MODELS else model
+        return ["--suite", suite_path, "--model", row_model, "--threads", "1", "--tolerance", str(TOLERANCE_S)]
 
     rows = [(m, m, {}, [], "") for m in METHODS if m != "lma"] + [(n, "lma", p, x, d) for n, p, x, d in VARIANTS]
     with open("docs/benchmark_start.json") as f:
@@ -302,7 +338,7 @@ def report(a, jobs, evals, work):
         t0 = time.time()
         start = start_files[(name, fold if fold in start_files_folds else "all")]
         command = [a.bin, "tune", "--method", method, "--params", start, "--out", out,
-                   "--max-evaluations", evals] + base + select
+                   "--max-evaluations", evals] + base_for(name) + select
         # REUSE_TUNES=1: a tuning whose command, start and output are kept from an earlier run of
         # this work folder is not run again (a rerun after the defaults changed re-evaluates only).
         with open(start) as f:
@@ -343,7 +379,7 @@ def report(a, jobs, evals, work):
     def evaluate(job):
         name, method, kind, src, params = job
         out = os.path.join(evals_dir, "%s.%s.%s.json" % (name, kind, src))
-        run([a.bin, "eval", "--source", src, "--method", method, "--json"] + base +
+        run([a.bin, "eval", "--source", src, "--method", method, "--json"] + base_for(name) +
             (["--params", params] if params else []), stdout=out)
         return job
 
@@ -355,14 +391,14 @@ def report(a, jobs, evals, work):
     log("pictures")
     for src in tuned_sources:
         files = [os.path.join(params_dir, "%s.%s.json" % (LMA_ROW if m == "lma" else m, src)) for m in METHODS]
-        run([a.bin, "eval", "--source", src, "--chart", "docs/benchmark_%s.png" % src] + base + ["--params"] + files)
+        run([a.bin, "eval", "--source", src, "--chart", "docs/benchmark_%s.png" % src] + base_for(LMA_ROW) + ["--params"] + files)
     # The picture titles name the take as given: the chain by its name inside the work folder,
     # 86_01 repository-relative.
     bandai = next(s for s in suite["sources"] if s["name"] == "bandai")["takes"][0]
     for tag, take, truth, cwd in (
             ("cmu86", os.path.join(a.data, "cmu86", "86_01.amc"), os.path.join(a.data, "cmu86", "86_01.motions.csv"), "."),
             ("bandai", bandai["take"], bandai["truth"], work)):
-        p = subprocess.run([os.path.abspath(a.bin), "segment", take, "--method", "lma", "--model", os.path.abspath(model), "--truth", truth,
+        p = subprocess.run([os.path.abspath(a.bin), "segment", take, "--method", "lma", "--model", os.path.abspath(lma_model), "--truth", truth,
                             "--params", os.path.abspath(os.path.join(params_dir, "%s.all.json" % LMA_ROW)),
                             "--heatmap", os.path.abspath("docs/benchmark_heatmap_%s.png" % tag), "--out", os.devnull],
                            cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -80,7 +80,9 @@ def format_report(suite, rows, methods, lma_row, tuned_sources, evals_dir, param
       "held-out table is the one that says how a method transfers." % lma_row)
     w("- **Effort model.** `labanseg train --restarts 2` on the odd-numbered `perform-effort` clips of every "
       "action (%.0f s); the PERFORM chains are made of the even-numbered clips, so the model never saw a clip of "
-      "any source it scores." % train_s)
+      "any source it scores. The rows `lma_training_stats` and `lma_local_training_stats` use a second model "
+      "trained on the same clips with `--no-standardize` (the nets' inputs standardised with the training set's "
+      "statistics instead of each take's)." % train_s)
     w("- **What the tuner did not choose** (design decisions made while looking at data; every value in the "
       "tables is the tuner's). The behaviour level (`labanseg behaviours`) was designed while looking at CMU 86_01 "
       "and 13_29, and its settings were chosen on the Bandai chains (docs/behaviours.md), so the Bandai column of "
