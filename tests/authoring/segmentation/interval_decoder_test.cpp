@@ -41,6 +41,19 @@ double brute_force(const std::vector<WeightedInterval>& v) {
   return best;
 }
 
+// n intervals starting in frames 0-200, 1-80 frames long, weights in [-1, 4).
+std::vector<WeightedInterval> random_intervals(std::mt19937& rng, int n) {
+  std::uniform_int_distribution<int> start(0, 200), length(1, 80);
+  std::uniform_real_distribution<double> weight(-1.0, 4.0);
+  std::vector<WeightedInterval> v(static_cast<std::size_t>(n));
+  for (WeightedInterval& w : v) {
+    w.first = start(rng);
+    w.last = w.first + length(rng);
+    w.weight = weight(rng);
+  }
+  return v;
+}
+
 }  // namespace
 
 TEST_CASE("interval decoder: one long interval against two short ones it covers") {
@@ -77,15 +90,8 @@ TEST_CASE("interval decoder: overlap by one frame more than a shared boundary is
 
 TEST_CASE("interval decoder: matches exhaustive search on random cases") {
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int> start(0, 200), length(1, 80);
-  std::uniform_real_distribution<double> weight(-1.0, 4.0);
   for (int round = 0; round < 200; ++round) {
-    std::vector<WeightedInterval> v(static_cast<std::size_t>(1 + round % 12));
-    for (WeightedInterval& w : v) {
-      w.first = start(rng);
-      w.last = w.first + length(rng);
-      w.weight = weight(rng);
-    }
+    const std::vector<WeightedInterval> v = random_intervals(rng, 1 + round % 12);
     const std::vector<int> chosen = best_interval_set(v);
     for (std::size_t i = 0; i < chosen.size(); ++i) {
       for (std::size_t j = i + 1; j < chosen.size(); ++j) {
@@ -111,15 +117,9 @@ TEST_CASE("interval decoder: committing as the stream does keeps what it committ
 
 TEST_CASE("interval decoder: committed sets are compatible, never better than the optimum, the optimum with a long delay") {
   std::mt19937 rng(11);
-  std::uniform_int_distribution<int> start(0, 200), length(1, 80), delay(0, 40);
-  std::uniform_real_distribution<double> weight(-1.0, 4.0);
+  std::uniform_int_distribution<int> delay(0, 40);
   for (int round = 0; round < 200; ++round) {
-    std::vector<WeightedInterval> v(static_cast<std::size_t>(1 + round % 12));
-    for (WeightedInterval& w : v) {
-      w.first = start(rng);
-      w.last = w.first + length(rng);
-      w.weight = weight(rng);
-    }
+    const std::vector<WeightedInterval> v = random_intervals(rng, 1 + round % 12);
     const std::vector<int> committed = best_interval_set(v, delay(rng));
     for (std::size_t i = 0; i < committed.size(); ++i) {
       if (i > 0) REQUIRE(v[static_cast<std::size_t>(committed[i - 1])].last <= v[static_cast<std::size_t>(committed[i])].first);

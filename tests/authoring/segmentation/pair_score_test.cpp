@@ -20,6 +20,22 @@ void add_bump(std::vector<double>& speed, int a, int b, double h) {
 
 std::vector<float> effort12(float v) { return std::vector<float>(12, v); }
 
+// Boundary frames 0, 30, 60, 90. The Effort is 0 before 30, 1 between 30 and 90, 0 after: 30 and
+// 90 are change points (C = 12), 60 is not (C = 0), 0 has no window before.
+struct FourBoundaries {
+  std::vector<int> frames = {0, 30, 60, 90};
+  std::vector<float> before, after;
+  FourBoundaries() {
+    const float nan = std::nanf("");
+    const float value_before[] = {nan, 0.f, 1.f, 1.f};
+    const float value_after[] = {0.f, 1.f, 1.f, 0.f};
+    for (int k = 0; k < 4; ++k) {
+      for (float v : effort12(value_before[k])) before.push_back(v);
+      for (float v : effort12(value_after[k])) after.push_back(v);
+    }
+  }
+};
+
 }  // namespace
 
 TEST_CASE("pair score: depth is the log ratio of the peak to the higher boundary speed") {
@@ -54,18 +70,8 @@ TEST_CASE("pair score: posture is minus the mean joint distance between the boun
 }
 
 TEST_CASE("pair score: Effort change points favour pairs that are homogeneous inside") {
-  // Boundary frames 0, 30, 60, 90. The Effort is 0 before 30, 1 between 30 and 90... so frames
-  // 30 is a change point (C = 12), 60 is not (C = 0), 90 is (to 0 again), 0 has no window before.
-  const std::vector<int> frames = {0, 30, 60, 90};
-  std::vector<float> before, after;
-  const float nan = std::nanf("");
-  const float value_before[] = {nan, 0.f, 1.f, 1.f};
-  const float value_after[] = {0.f, 1.f, 1.f, 0.f};
-  for (int k = 0; k < 4; ++k) {
-    for (float v : effort12(value_before[k])) before.push_back(v);
-    for (float v : effort12(value_after[k])) after.push_back(v);
-  }
-  const BoundaryEffort be{&frames, &before, &after};
+  const FourBoundaries fb;
+  const BoundaryEffort be{&fb.frames, &fb.before, &fb.after};
   const std::vector<double> c = effort_change_points(be);
   REQUIRE(c.size() == 4);
   CHECK(std::isnan(c[0]));
@@ -92,15 +98,7 @@ TEST_CASE("pair score: Effort change points favour pairs that are homogeneous in
 
 TEST_CASE("pair score: a candidate that sees nothing after its end (the stream's view)") {
   // The boundaries and Effort of the case above; after-windows of W frames, the take 100 frames.
-  const std::vector<int> frames = {0, 30, 60, 90};
-  std::vector<float> before, after;
-  const float nan = std::nanf("");
-  const float value_before[] = {nan, 0.f, 1.f, 1.f};
-  const float value_after[] = {0.f, 1.f, 1.f, 0.f};
-  for (int k = 0; k < 4; ++k) {
-    for (float v : effort12(value_before[k])) before.push_back(v);
-    for (float v : effort12(value_after[k])) after.push_back(v);
-  }
+  const FourBoundaries fb;
   std::vector<double> speed(100, 0.0);
   std::vector<LimbFrame> limb(100);
   const std::vector<CandidateSpan> cands = {{30, 90}, {30, 60}, {0, 60}};
@@ -112,7 +110,7 @@ TEST_CASE("pair score: a candidate that sees nothing after its end (the stream's
   in.frames = &limb;
   in.candidates = &cands;
   in.ensemble = &ensemble;
-  in.boundary_effort = BoundaryEffort{&frames, &before, &after, true, 20, 99};
+  in.boundary_effort = BoundaryEffort{&fb.frames, &fb.before, &fb.after, true, 20, 99};
   const PairTerms seeing = compute_pair_terms(in);
   in.boundary_effort.sees_after_end = false;
   const PairTerms local = compute_pair_terms(in);
