@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Regenerates docs/behaviours.md and its pictures (issue 21): behaviour settings chosen on the
-# Bandai chains and reported on CMU 86_01 and 13_29; motion types on the clip chains.
+# Regenerates docs/behaviours.md and its pictures (issue 21): behaviour settings chosen on clip
+# chains (Bandai, PERFORM runs, Bandai style runs, Bandai martial) and reported on CMU 86_01 and
+# 13_29; motion types on the clip chains.
 #
 #   bash docs/make_behaviours.sh [LABANSEG_BIN] [DATA_DIR]
 #
