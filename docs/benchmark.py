@@ -293,7 +293,11 @@ def main():
 
 def report(a, jobs, evals, work):
     suite_path, model, train_s, suite = build_suite(a.bin, a.data, work)
-    lma_model = os.path.join(work, ROW_MODELS.get(LMA_ROW, os.path.basename(model)))
+
+    def model_for(row):
+        """The Effort model file a row runs with (ROW_MODELS, else the benchmark's)."""
+        return os.path.join(work, ROW_MODELS[row]) if row in ROW_MODELS else model
+
     tuned_sources = [s["name"] for s in suite["sources"] if s.get("tuned", True)]
     all_sources = [s["name"] for s in suite["sources"]]
     params_dir = os.path.join(work, "params")
@@ -301,8 +305,7 @@ def report(a, jobs, evals, work):
     os.makedirs(params_dir, exist_ok=True)
     os.makedirs(evals_dir, exist_ok=True)
     def base_for(row):
-        row_model = os.path.join(work, ROW_MODELS[row]) if row in ROW_MODELS else model
-        return ["--suite", suite_path, "--model", row_model, "--threads", "1", "--tolerance", str(TOLERANCE_S)]
+        return ["--suite", suite_path, "--model", model_for(row), "--threads", "1", "--tolerance", str(TOLERANCE_S)]
 
     rows = [(m, m, {}, [], "") for m in METHODS if m != "lma"] + [(n, "lma", p, x, d) for n, p, x, d in VARIANTS]
     with open("docs/benchmark_start.json") as f:
@@ -398,7 +401,7 @@ def report(a, jobs, evals, work):
     for tag, take, truth, cwd in (
             ("cmu86", os.path.join(a.data, "cmu86", "86_01.amc"), os.path.join(a.data, "cmu86", "86_01.motions.csv"), "."),
             ("bandai", bandai["take"], bandai["truth"], work)):
-        p = subprocess.run([os.path.abspath(a.bin), "segment", take, "--method", "lma", "--model", os.path.abspath(lma_model), "--truth", truth,
+        p = subprocess.run([os.path.abspath(a.bin), "segment", take, "--method", "lma", "--model", os.path.abspath(model_for(LMA_ROW)), "--truth", truth,
                             "--params", os.path.abspath(os.path.join(params_dir, "%s.all.json" % LMA_ROW)),
                             "--heatmap", os.path.abspath("docs/benchmark_heatmap_%s.png" % tag), "--out", os.devnull],
                            cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
